@@ -1,0 +1,146 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// Fluid-only speed: the plugin's pipeline (a fluid-only scene: one "collide-and-stream" stage on the
+// Fluid interface) against plain Palabos collideAndStream on the same box and dynamics, in one run.
+//
+//   build/benchmarks/fluidOnlyBenchmark [--benchmark_repetitions=5]           (1 rank)
+//   mpirun -np 2 build/benchmarks/fluidOnlyBenchmark                            (2 ranks)
+// Prints million cell updates per second (MLUPS) for each, then the ratio plugin / stock per case.
+// Iteration counts are fixed: every rank must run the same number of collective steps.
+#include <benchmark/benchmark.h>
+#include <mpi.h>
+
+#include <cstdio>
+#include <map>
+#include <memory>
+
+#include "palabos-ibm/core/StagePipeline.h"
+#include "palabos-ibm/fluid/PalabosFluid.h"
+
+namespace {
+
+using namespace pibm;
+constexpr plb::plint kN = 64;  // box of kN^3 cells, periodic, as in a fluid-only scene
+constexpr int kSteps = 30;     // collide-and-stream steps per timed iteration
+constexpr double kOmega = 1.0 / 0.6;
+
+template <template <typename U> class Descriptor>
+void stockPalabos(benchmark::State& state, plb::Dynamics<double, Descriptor>* dynamics) {
+    plb::MultiBlockLattice3D<double, Descriptor> lattice(kN, kN, kN, dynamics);
+    lattice.periodicity().toggleAll(true);
+    plb::initializeAtEquilibrium(lattice, lattice.getBoundingBox(), 1.0,
+                                 plb::Array<double, 3>(0.01, 0.0, 0.0));
+    lattice.initialize();
+    for (auto _ : state) {
+        for (int s = 0; s < kSteps; ++s) lattice.collideAndStream();
+    }
+    state.counters["MLUPS"] = benchmark::Counter(static_cast<double>(kN * kN * kN) * kSteps * 1e-6,
+                                                 benchmark::Counter::kIsIterationInvariantRate);
+}
+
+void pluginPipeline(benchmark::State& state, FluidModel model) {
+    auto fluid = makeFluid(model, kN, kN, kN);
+    fluid->setBoundaries(DomainBoundaries{});
+    fluid->initialize(1.0, {0.01, 0.0, 0.0});
+    StagePipeline pipeline;
+    pipeline.add("collide-and-stream", model.describe(), [&](long) { fluid->collideAndStream(); });
+    long step = 0;
+    for (auto _ : state) {
+        for (int s = 0; s < kSteps; ++s) pipeline.runStep(++step);
+    }
+    state.counters["MLUPS"] = benchmark::Counter(static_cast<double>(kN * kN * kN) * kSteps * 1e-6,
+                                                 benchmark::Counter::kIsIterationInvariantRate);
+}
+
+FluidModel model(LatticeKind lattice, Collision collision, bool forced) {
+    FluidModel m;
+    m.lattice = lattice;
+    m.collision = collision;
+    m.omega = kOmega;
+    m.smagorinsky = 0.14;
+    m.forced = forced;
+    return m;
+}
+
+// Keeps the MLUPS of every run and prints the plugin/stock ratios at the end.
+class RatioReporter : public benchmark::ConsoleReporter {
+public:
+    void ReportRuns(const std::vector<Run>& runs) override {
+        ConsoleReporter::ReportRuns(runs);
+        for (const Run& run : runs) {
+            if (run.run_type != Run::RT_Iteration) continue;
+            const auto it = run.counters.find("MLUPS");
+            if (it != run.counters.end()) samples_[run.benchmark_name()].push_back(it->second.value);
+        }
+    }
+    void printRatios() const {
+        std::printf("\n%-34s %12s %12s %8s\n", "case (median of repetitions)", "stock MLUPS", "plugin MLUPS",
+                    "ratio");
+        for (const char* name : {"D3Q19_BGK", "D3Q27_BGK", "ForcedD3Q27_Smagorinsky"}) {
+            const double stock = median("stock/" + std::string(name));
+            const double plugin = median("plugin/" + std::string(name));
+            std::printf("%-34s %12.2f %12.2f %8.3f\n", name, stock, plugin, stock > 0 ? plugin / stock : 0.0);
+        }
+    }
+
+private:
+    double median(const std::string& prefix) const {
+        for (const auto& [name, values] : samples_) {
+            if (name.rfind(prefix, 0) == 0 && !values.empty()) {
+                std::vector<double> v = values;
+                std::sort(v.begin(), v.end());
+                return v[v.size() / 2];
+            }
+        }
+        return 0.0;
+    }
+    std::map<std::string, std::vector<double>> samples_;
+};
+
+class SilentReporter : public benchmark::BenchmarkReporter {
+public:
+    bool ReportContext(const Context&) override { return true; }
+    void ReportRuns(const std::vector<Run>&) override {}
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    plb::plbInit(&argc, &argv);
+    using plb::descriptors::D3Q19Descriptor;
+    using plb::descriptors::D3Q27Descriptor;
+    using plb::descriptors::ForcedD3Q27Descriptor;
+    // Stock and plugin cases alternate, so that drifts of a shared machine hit both alike.
+    auto reg = [](const char* name, auto fn) {
+        benchmark::RegisterBenchmark(name, fn)->Iterations(4)->Unit(benchmark::kMillisecond)->UseRealTime();
+    };
+    reg("stock/D3Q19_BGK", [](benchmark::State& s) {
+        stockPalabos<D3Q19Descriptor>(s, new plb::BGKdynamics<double, D3Q19Descriptor>(kOmega));
+    });
+    reg("plugin/D3Q19_BGK",
+        [](benchmark::State& s) { pluginPipeline(s, model(LatticeKind::D3Q19, Collision::BGK, false)); });
+    reg("stock/D3Q27_BGK", [](benchmark::State& s) {
+        stockPalabos<D3Q27Descriptor>(s, new plb::BGKdynamics<double, D3Q27Descriptor>(kOmega));
+    });
+    reg("plugin/D3Q27_BGK",
+        [](benchmark::State& s) { pluginPipeline(s, model(LatticeKind::D3Q27, Collision::BGK, false)); });
+    reg("stock/ForcedD3Q27_Smagorinsky", [](benchmark::State& s) {
+        stockPalabos<ForcedD3Q27Descriptor>(
+            s, new plb::GuoExternalForceSmagorinskyBGKdynamics<double, ForcedD3Q27Descriptor>(kOmega, 0.14));
+    });
+    reg("plugin/ForcedD3Q27_Smagorinsky", [](benchmark::State& s) {
+        pluginPipeline(s, model(LatticeKind::D3Q27, Collision::Smagorinsky, true));
+    });
+
+    benchmark::Initialize(&argc, argv);
+    int rank = 0;
+    MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+    if (rank == 0) {
+        RatioReporter reporter;
+        benchmark::RunSpecifiedBenchmarks(&reporter);
+        reporter.printRatios();
+    } else {
+        SilentReporter reporter;
+        benchmark::RunSpecifiedBenchmarks(&reporter);
+    }
+    return 0;
+}

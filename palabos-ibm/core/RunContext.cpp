@@ -1,0 +1,167 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+#include "palabos-ibm/core/RunContext.h"
+
+#include <mpi.h>
+
+#include <core/plbInit.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+#include "palabos-ibm/core/CommandLine.h"
+#include "palabos-ibm/io/AtomicFile.h"
+#include "palabos-ibm/io/ProgressLine.h"
+#include "palabos-ibm/scene/SceneError.h"
+#include "palabos-ibm/units/UnitConverter.h"
+
+namespace pibm {
+namespace {
+
+bool isMainRank() {
+    int rank = 0;
+    MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+    return rank == 0;
+}
+
+int worldSize() {
+    int size = 1;
+    MPI_Comm_size(MPI_COMM_WORLD, &size);
+    return size;
+}
+
+// Rank 0's message (empty: success) on every rank.
+std::string broadcastMessage(std::string message) {
+    int length = static_cast<int>(message.size());
+    MPI_Bcast(&length, 1, MPI_INT, 0, MPI_COMM_WORLD);
+    message.resize(static_cast<std::size_t>(length));
+    if (length > 0) MPI_Bcast(message.data(), length, MPI_CHAR, 0, MPI_COMM_WORLD);
+    return message;
+}
+
+// Creates dir and proves it writable; returns a problem description, empty when fine.
+std::string prepareDirectory(const std::string& dir) {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    fs::create_directories(dir, ec);
+    if (ec) return "cannot create the directory: " + ec.message();
+    if (!fs::is_directory(dir, ec)) return "exists and is not a directory";
+    const fs::path probe = fs::path(dir) / ".pibm-write-test";
+    {
+        std::ofstream out(probe);
+        if (!(out << "ok")) return "the directory is not writable";
+    }
+    fs::remove(probe, ec);
+    return {};
+}
+
+// A value as JSON: a number when the whole text is one, else the text.
+Json jsonValue(const std::string& text) {
+    char* end = nullptr;
+    const double value = std::strtod(text.c_str(), &end);
+    if (!text.empty() && end == text.c_str() + text.size()) return Json(value);
+    if (text == "true" || text == "false") return Json(text == "true");
+    return Json(text);
+}
+
+}  // namespace
+
+RunContext::RunContext(std::string program, Scene scene)
+    : program_(std::move(program)),
+      scene_(std::move(scene)),
+      summary_(Json::object()),
+      start_(std::chrono::steady_clock::now()) {
+    summary_["program"] = program_;
+    summary_["scene_file"] = scene_.file();
+    summary_["status"] = "starting";
+    summary_["mpi_ranks"] = worldSize();
+    Json parameters = Json::object();
+    for (const auto& [key, value] : scene_.values()) parameters[key] = jsonValue(value);
+    summary_["parameters"] = std::move(parameters);
+}
+
+std::string RunContext::outputPath(const std::string& fileName) const {
+    return (std::filesystem::path(outputDir_) / fileName).string();
+}
+
+void RunContext::openOutput(const std::string& dirKey) {
+    const std::string dir = scene_.string(dirKey);
+    const std::string problem = broadcastMessage(isMainRank() ? prepareDirectory(dir) : std::string());
+    if (!problem.empty()) throw scene_.error(dirKey, problem, "a directory that can be created and written");
+    outputDir_ = dir;
+    log_.openFile(outputPath(program_ + ".log"));
+    if (isMainRank()) writeFileAtomically(outputPath("scene.xml"), scene_.toXml());
+    summary_["output_dir"] = outputDir_;
+    summary_["status"] = "running";
+    writeSummary();
+    log_.info("output in " + outputDir_ + "/ (log " + program_ +
+              ".log, scene as used scene.xml, summary.json)");
+}
+
+void RunContext::recordUnits(const UnitConverter& units) {
+    Json report = Json::object();
+    for (const auto& [key, value] : units.report()) report[key] = value;
+    report["physical_input"] = units.scales().physical;
+    summary_["units"] = std::move(report);
+    log_.info(units.reportText());
+}
+
+void RunContext::runLoop(long first, long last, double simulatedTimePerStep, double cellsPerStep) {
+    log_.info(pipeline_.listing());
+    cellsPerStep_ = cellsPerStep;
+    ProgressLine progress(last, simulatedTimePerStep, cellsPerStep, log_);
+    const auto loopStart = std::chrono::steady_clock::now();
+    for (long step = first; step <= last; ++step) {
+        pipeline_.runStep(step);
+        ++steps_;
+        progress.update(step);
+    }
+    progress.finish(last);
+    loopSeconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - loopStart).count();
+}
+
+void RunContext::finish(const std::string& status) {
+    const std::vector<StageCost> costs = pipeline_.costs();
+    double loop = loopSeconds_;
+    MPI_Allreduce(MPI_IN_PLACE, &loop, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
+    log_.info("cost by stage (slowest rank):\n" + StagePipeline::costTable(costs, loop));
+    Json stages = Json::array();
+    for (const StageCost& c : costs) {
+        Json entry = Json::object();
+        entry["name"] = c.name;
+        entry["calls"] = c.calls;
+        entry["seconds"] = c.seconds;
+        entry["percent"] = c.percent;
+        stages.push_back(std::move(entry));
+    }
+    summary_["stages"] = std::move(stages);
+    summary_["steps"] = steps_;
+    summary_["loop_seconds"] = loop;
+    summary_["wall_seconds"] =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    summary_["cell_updates_per_second"] = loop > 0 ? cellsPerStep_ * static_cast<double>(steps_) / loop : 0.0;
+    summary_["status"] = status;
+    writeSummary();
+    log_.info("results in " + outputDir_ + "/ (summary.json)");
+}
+
+void RunContext::writeSummary() {
+    if (isMainRank() && !outputDir_.empty())
+        writeFileAtomically(outputPath("summary.json"), summary_.dump(2) + "\n");
+}
+
+int runShowCase(int argc, char** argv, int (*body)(int, char**)) {
+    plb::plbInit(&argc, &argv);
+    try {
+        return body(argc, argv);
+    } catch (const SceneError& e) {
+        if (isMainRank()) std::cerr << "error: " << e.what() << std::endl;
+        return 1;
+    } catch (const std::exception& e) {
+        if (isMainRank()) std::cerr << "internal error: " << e.what() << std::endl;
+        return 3;
+    }
+}
+
+}  // namespace pibm

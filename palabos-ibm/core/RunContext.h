@@ -1,0 +1,65 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// Everything one run of a scene shares: the scene, the log, the output directory, the summary,
+// the stage pipeline and the time loop with its progress line and closing cost table.
+//
+// Order of a run: read and validate everything -> openOutput() (the first write) -> assemble the
+// pipeline -> runLoop() -> finish(). Bad input is refused before anything is written.
+#pragma once
+
+#include <chrono>
+#include <string>
+
+#include "palabos-ibm/core/StagePipeline.h"
+#include "palabos-ibm/io/Json.h"
+#include "palabos-ibm/io/RunLog.h"
+#include "palabos-ibm/scene/Scene.h"
+
+namespace pibm {
+
+class UnitConverter;
+
+class RunContext {
+public:
+    RunContext(std::string program, Scene scene);
+
+    const std::string& program() const { return program_; }
+    const Scene& scene() const { return scene_; }
+    RunLog& log() { return log_; }
+    StagePipeline& pipeline() { return pipeline_; }
+    Json& summary() { return summary_; }
+    const std::string& outputDir() const { return outputDir_; }
+    std::string outputPath(const std::string& fileName) const;
+
+    // Collective. Creates the directory named by the scene key (mkdir -p), checks that it can be
+    // written (SceneError naming the key otherwise), opens <dir>/<program>.log, writes the scene as
+    // used (<dir>/scene.xml) and a first summary.json with status "running".
+    void openOutput(const std::string& dirKey = "output.dir");
+
+    void recordUnits(const UnitConverter& units);  // into the summary, and printed
+
+    // Runs steps [first, last] through the pipeline, with a progress line. cellsPerStep for MLUPS.
+    void runLoop(long first, long last, double simulatedTimePerStep, double cellsPerStep);
+
+    // Collective. Prints the cost table, completes summary.json (stages, wall time, MLUPS, status).
+    void finish(const std::string& status = "completed");
+
+    void writeSummary();  // rank 0, atomically
+
+private:
+    std::string program_;
+    Scene scene_;
+    RunLog log_;
+    StagePipeline pipeline_;
+    Json summary_;
+    std::string outputDir_;
+    std::chrono::steady_clock::time_point start_;
+    double loopSeconds_ = 0.0;
+    long steps_ = 0;
+    double cellsPerStep_ = 0.0;
+};
+
+// Wraps a showCase's main: plbInit, then `body`. A SceneError (bad input) prints one message and
+// returns 1; any other exception prints "internal error" and returns 3.
+int runShowCase(int argc, char** argv, int (*body)(int, char**));
+
+}  // namespace pibm

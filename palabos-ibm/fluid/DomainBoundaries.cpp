@@ -1,0 +1,51 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+#include "palabos-ibm/fluid/DomainBoundaries.h"
+
+#include <stdexcept>
+
+namespace pibm {
+
+FaceCondition parseFaceCondition(const std::string& name) {
+    if (name == "periodic") return FaceCondition::Periodic;
+    if (name == "velocity") return FaceCondition::Velocity;
+    if (name == "outflow") return FaceCondition::Outflow;
+    if (name == "noSlip") return FaceCondition::NoSlip;
+    if (name == "freeSlip") return FaceCondition::FreeSlip;
+    throw std::invalid_argument("unknown face condition '" + name +
+                                "' (allowed: periodic, velocity, outflow, noSlip, freeSlip)");
+}
+
+std::string toString(FaceCondition condition) {
+    switch (condition) {
+        case FaceCondition::Periodic:
+            return "periodic";
+        case FaceCondition::Velocity:
+            return "velocity";
+        case FaceCondition::Outflow:
+            return "outflow";
+        case FaceCondition::NoSlip:
+            return "noSlip";
+        case FaceCondition::FreeSlip:
+            return "freeSlip";
+    }
+    return "?";
+}
+
+std::string toString(Face face) {
+    static const char* const names[] = {"xMin", "xMax", "yMin", "yMax", "zMin", "zMax"};
+    return names[static_cast<int>(face)];
+}
+
+std::string DomainBoundaries::inconsistency() const {
+    for (int axis = 0; axis < 3; ++axis) {
+        const bool low = faces[2 * axis] == FaceCondition::Periodic;
+        const bool high = faces[2 * axis + 1] == FaceCondition::Periodic;
+        if (low != high) {
+            return "faces " + toString(static_cast<Face>(2 * axis)) + " and " +
+                   toString(static_cast<Face>(2 * axis + 1)) + " must both be periodic or neither";
+        }
+    }
+    return {};
+}
+
+}  // namespace pibm

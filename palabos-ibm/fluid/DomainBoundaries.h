@@ -1,0 +1,37 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// Conditions on the six faces of the box-shaped fluid domain.
+#pragma once
+
+#include <array>
+#include <string>
+
+namespace pibm {
+
+enum class Face { XMin = 0, XMax, YMin, YMax, ZMin, ZMax };
+
+enum class FaceCondition {
+    Periodic,  // paired with the opposite face
+    Velocity,  // imposed velocity (inflow), Palabos' local regularized condition
+    Outflow,   // zero-gradient velocity, reference density (Palabos' Neumann condition)
+    NoSlip,    // half-way bounce-back wall on the outermost layer of cells
+    FreeSlip,  // specular reflection on the outermost layer (wall half-way, like NoSlip): no normal
+               // velocity, no tangential stress
+};
+
+FaceCondition parseFaceCondition(const std::string& name);  // periodic|velocity|outflow|noSlip|freeSlip
+std::string toString(FaceCondition condition);
+std::string toString(Face face);
+
+struct DomainBoundaries {
+    std::array<FaceCondition, 6> faces{FaceCondition::Periodic, FaceCondition::Periodic,
+                                       FaceCondition::Periodic, FaceCondition::Periodic,
+                                       FaceCondition::Periodic, FaceCondition::Periodic};
+    std::array<double, 3> inflowVelocity{0.0, 0.0, 0.0};  // lattice units, for FaceCondition::Velocity
+
+    FaceCondition operator[](Face face) const { return faces[static_cast<int>(face)]; }
+    FaceCondition& operator[](Face face) { return faces[static_cast<int>(face)]; }
+    // A face pair is periodic only if both faces say so; returns a message when only one does.
+    std::string inconsistency() const;
+};
+
+}  // namespace pibm

@@ -1,0 +1,81 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// The fluid as the rest of the plugin sees it: a Palabos MultiBlockLattice3D behind a small,
+// descriptor-free interface. Palabos' templates are instantiated once per descriptor in the
+// library (FluidD3Q19.cpp, ...), so scenes and tests compile quickly whatever lattice they pick.
+#pragma once
+
+#include <array>
+#include <functional>
+#include <memory>
+#include <vector>
+
+#include <core/geometry3D.h>
+#include <core/globalDefs.h>
+
+#include "palabos-ibm/fluid/DomainBoundaries.h"
+#include "palabos-ibm/fluid/FluidModel.h"
+
+namespace plb {
+template <typename T>
+class MultiScalarField3D;
+template <typename T, int nDim>
+class MultiTensorField3D;
+class MultiBlockManagement3D;
+}  // namespace plb
+
+namespace pibm {
+
+using Vec3 = std::array<double, 3>;
+
+// Output fields, computed on demand (collective); lattice units.
+struct FluidFields {
+    std::unique_ptr<plb::MultiTensorField3D<double, 3>> velocity;
+    std::unique_ptr<plb::MultiTensorField3D<double, 3>> vorticity;
+    std::unique_ptr<plb::MultiScalarField3D<double>> density;
+    FluidFields();
+    FluidFields(FluidFields&&) noexcept;
+    FluidFields& operator=(FluidFields&&) noexcept;
+    ~FluidFields();
+};
+
+// Initial state at a node: density and velocity, lattice units.
+using InitialState = std::function<void(plb::plint x, plb::plint y, plb::plint z, double& rho, Vec3& u)>;
+// Inside test in lattice coordinates (node centres).
+using InsideTest = std::function<bool(double x, double y, double z)>;
+
+class Fluid {
+public:
+    virtual ~Fluid() = default;
+    Fluid(const Fluid&) = delete;
+    Fluid& operator=(const Fluid&) = delete;
+
+    virtual const FluidModel& model() const = 0;
+    virtual plb::Box3D domain() const = 0;  // [0, nx-1] x [0, ny-1] x [0, nz-1]
+    long cellCount() const;
+    virtual const plb::MultiBlockManagement3D& management() const = 0;
+
+    // Set-up, before initialize().
+    virtual void setBoundaries(const DomainBoundaries& boundaries) = 0;
+    virtual void addSolid(const InsideTest& inside) = 0;  // half-way bounce-back nodes
+    virtual long countSolidNodes(const InsideTest& inside) const = 0;
+    virtual void initialize(const InitialState& state) = 0;
+    void initialize(double rho, const Vec3& u);
+
+    // One collide-and-stream step of the bulk and the boundaries.
+    virtual void collideAndStream() = 0;
+
+    // Diagnostics (collective: call on every rank).
+    virtual FluidFields computeFields() = 0;
+    virtual double averageEnergy() = 0;  // mean of |u|^2 / 2 over the domain
+    virtual double averageDensity() = 0;
+    // Velocities on a box, x fastest, on every rank.
+    virtual std::vector<Vec3> velocities(const plb::Box3D& box) = 0;
+
+protected:
+    Fluid() = default;
+};
+
+// The fluid for a model: picks D3Q19 or D3Q27, forced or not, BGK or Smagorinsky.
+std::unique_ptr<Fluid> makeFluid(const FluidModel& model, plb::plint nx, plb::plint ny, plb::plint nz);
+
+}  // namespace pibm

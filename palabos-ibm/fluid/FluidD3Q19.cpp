@@ -1,0 +1,8 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// Explicit instantiation of the Palabos fluid for D3Q19Descriptor (one descriptor per unit keeps
+// each compile near 30 s and lets the two cores build them side by side).
+#include "palabos-ibm/fluid/PalabosFluid.hh"
+
+namespace pibm {
+template class PalabosFluid<plb::descriptors::D3Q19Descriptor>;
+}  // namespace pibm

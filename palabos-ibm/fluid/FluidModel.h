@@ -1,0 +1,30 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// What the fluid stage is made of: lattice, collision model, forcing. Chosen from the scene's effects.
+#pragma once
+
+#include <array>
+#include <string>
+
+namespace pibm {
+
+enum class LatticeKind { D3Q19, D3Q27 };
+enum class Collision { BGK, Smagorinsky };
+
+struct FluidModel {
+    LatticeKind lattice = LatticeKind::D3Q19;
+    Collision collision = Collision::BGK;
+    double omega = 1.0;         // 1/tau, lattice units
+    double smagorinsky = 0.14;  // c_s, only with Collision::Smagorinsky
+    // Guo-forced dynamics on a Forced descriptor: only when something applies a body force
+    // (gravity, an immersed boundary). Otherwise the plain descriptor and dynamics, which are faster.
+    bool forced = false;
+    std::array<double, 3> bodyForce{0.0, 0.0, 0.0};  // constant force density (lattice units), if forced
+
+    // e.g. "D3Q27 Guo-forced Smagorinsky BGK (c_s = 0.12)"
+    std::string describe() const;
+};
+
+LatticeKind parseLatticeKind(const std::string& name);  // "D3Q19" | "D3Q27"; throws std::invalid_argument
+std::string toString(LatticeKind kind);
+
+}  // namespace pibm

@@ -1,0 +1,55 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// The one place where palabos-ibm includes Palabos' headers.
+//
+// Why not `#include <palabos3D.h>` and `<palabos3D.hh>`: Debian's Palabos 1.5 (libplb-dev) pulls in
+// multiGrid/coarseGridProcessors3D.hh from there, which g++ 12 rejects, and multiPhysics/
+// twoPhaseModel3D.h defines non-inline functions in a header, so two translation units that include
+// it fail to link ("multiple definition of plb::stringToTwoPhaseModel"). The plugin needs neither
+// grid refinement nor multiphase physics, so this header includes every other group itself, in
+// palabos3D.h's order, and of multiPhysics only the flags that immersedWalls3D.hh refers to.
+//
+// The DEF triangle meshes (DEFscaledMesh, TriangleToDef, the voxeliser) declare a non-const
+// comparator that libstdc++'s C++17 checks reject. palabos-ibm does not instantiate them; a
+// translation unit that must, sets PIBM_USES_DEF_MESHES and is compiled with -std=gnu++14
+// (see cmake/PalabosQuirks.cmake). TriangleSet (STL reading) and immersedWalls3D compile under C++17.
+#pragma once
+
+#if defined(PIBM_USES_DEF_MESHES) && __cplusplus >= 201703L
+#error "Palabos 1.5's DEF meshes do not compile under C++17: build this unit with pibm_gnu14_unit()."
+#endif
+
+#include <algorithm/headers3D.h>
+#include <atomicBlock/headers3D.h>
+#include <basicDynamics/headers3D.h>
+#include <boundaryCondition/headers3D.h>
+#include <coProcessors/headers3D.h>
+#include <complexDynamics/headers3D.h>
+#include <core/globalDefs.h>
+#include <core/headers3D.h>
+#include <dataProcessors/headers3D.h>
+#include <finiteDifference/headers3D.h>
+#include <io/headers3D.h>
+#include <latticeBoltzmann/headers3D.h>
+#include <libraryInterfaces/headers3D.h>
+#include <multiBlock/headers3D.h>
+#include <multiPhysics/freeSurfaceUtil3D.h>  // twoPhaseFlag, used by offLattice/immersedWalls3D.hh
+#include <offLattice/headers3D.h>
+#include <parallelism/headers3D.h>
+#include <particles/headers3D.h>
+
+#include <algorithm/headers3D.hh>
+#include <atomicBlock/headers3D.hh>
+#include <basicDynamics/headers3D.hh>
+#include <boundaryCondition/headers3D.hh>
+#include <coProcessors/headers3D.hh>
+#include <complexDynamics/headers3D.hh>
+#include <core/headers3D.hh>
+#include <dataProcessors/headers3D.hh>
+#include <finiteDifference/headers3D.hh>
+#include <io/headers3D.hh>
+#include <latticeBoltzmann/headers3D.hh>
+#include <libraryInterfaces/headers3D.hh>
+#include <multiBlock/headers3D.hh>
+#include <offLattice/headers3D.hh>
+#include <parallelism/headers3D.hh>
+#include <particles/headers3D.hh>

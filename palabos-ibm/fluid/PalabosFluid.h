@@ -1,0 +1,51 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// Fluid on a Palabos MultiBlockLattice3D for one descriptor. Implemented in PalabosFluid.hh and
+// instantiated explicitly, one descriptor per translation unit (FluidD3Q19.cpp, ...).
+#pragma once
+
+#include <memory>
+
+#include "palabos-ibm/fluid/Fluid.h"
+#include "palabos-ibm/fluid/Palabos.h"
+
+namespace pibm {
+
+template <template <typename U> class Descriptor>
+class PalabosFluid final : public Fluid {
+public:
+    using Lattice = plb::MultiBlockLattice3D<double, Descriptor>;
+
+    PalabosFluid(const FluidModel& model, plb::plint nx, plb::plint ny, plb::plint nz);
+    ~PalabosFluid() override;
+
+    const FluidModel& model() const override { return model_; }
+    plb::Box3D domain() const override { return lattice_.getBoundingBox(); }
+    const plb::MultiBlockManagement3D& management() const override {
+        return lattice_.getMultiBlockManagement();
+    }
+
+    void setBoundaries(const DomainBoundaries& boundaries) override;
+    void addSolid(const InsideTest& inside) override;
+    long countSolidNodes(const InsideTest& inside) const override;
+    void initialize(const InitialState& state) override;
+    void collideAndStream() override { lattice_.collideAndStream(); }
+
+    FluidFields computeFields() override;
+    double averageEnergy() override;
+    double averageDensity() override;
+    std::vector<Vec3> velocities(const plb::Box3D& box) override;
+
+    // For plugin code that works on the lattice itself (data processors).
+    Lattice& lattice() { return lattice_; }
+    const Lattice& lattice() const { return lattice_; }
+
+private:
+    plb::Dynamics<double, Descriptor>* makeBulkDynamics() const;  // Palabos takes ownership
+
+    FluidModel model_;
+    Lattice lattice_;
+    std::unique_ptr<plb::OnLatticeBoundaryCondition3D<double, Descriptor>> boundaryCondition_;
+    DomainBoundaries boundaries_;
+};
+
+}  // namespace pibm

@@ -1,0 +1,273 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// Template definitions of PalabosFluid; included only by the per-descriptor instantiation units.
+#pragma once
+
+#include <mpi.h>
+
+#include <stdexcept>
+
+#include "palabos-ibm/fluid/PalabosFluid.h"
+#include "palabos-ibm/fluid/SpecularReflection.h"
+
+namespace pibm {
+namespace detail {
+
+// Palabos' DomainFunctional3D around an inside test, for defineDynamics on arbitrary shapes.
+class InsideDomain final : public plb::DomainFunctional3D {
+public:
+    explicit InsideDomain(InsideTest inside) : inside_(std::move(inside)) {}
+    bool operator()(plb::plint x, plb::plint y, plb::plint z) const override {
+        return inside_(static_cast<double>(x), static_cast<double>(y), static_cast<double>(z));
+    }
+    InsideDomain* clone() const override { return new InsideDomain(*this); }
+
+private:
+    InsideTest inside_;
+};
+
+// Initial (rho, u) in the shape Palabos' initializeAtEquilibrium expects.
+struct InitialStateFunction {
+    InitialState state;
+    void operator()(plb::plint x, plb::plint y, plb::plint z, double& rho, plb::Array<double, 3>& u) const {
+        Vec3 v{0.0, 0.0, 0.0};
+        state(x, y, z, rho, v);
+        u = plb::Array<double, 3>(v[0], v[1], v[2]);
+    }
+};
+
+inline plb::Box3D faceBox(const plb::Box3D& d, Face face) {
+    switch (face) {
+        case Face::XMin:
+            return plb::Box3D(d.x0, d.x0, d.y0, d.y1, d.z0, d.z1);
+        case Face::XMax:
+            return plb::Box3D(d.x1, d.x1, d.y0, d.y1, d.z0, d.z1);
+        case Face::YMin:
+            return plb::Box3D(d.x0, d.x1, d.y0, d.y0, d.z0, d.z1);
+        case Face::YMax:
+            return plb::Box3D(d.x0, d.x1, d.y1, d.y1, d.z0, d.z1);
+        case Face::ZMin:
+            return plb::Box3D(d.x0, d.x1, d.y0, d.y1, d.z0, d.z0);
+        case Face::ZMax:
+            return plb::Box3D(d.x0, d.x1, d.y0, d.y1, d.z1, d.z1);
+    }
+    return d;
+}
+
+}  // namespace detail
+
+template <template <typename U> class Descriptor>
+plb::Dynamics<double, Descriptor>* PalabosFluid<Descriptor>::makeBulkDynamics() const {
+    const bool les = model_.collision == Collision::Smagorinsky;
+    if constexpr (Descriptor<double>::ExternalField::sizeOfForce > 0) {
+        if (les)
+            return new plb::GuoExternalForceSmagorinskyBGKdynamics<double, Descriptor>(model_.omega,
+                                                                                       model_.smagorinsky);
+        return new plb::GuoExternalForceBGKdynamics<double, Descriptor>(model_.omega);
+    } else {
+        if (les) return new plb::SmagorinskyBGKdynamics<double, Descriptor>(model_.omega, model_.smagorinsky);
+        return new plb::BGKdynamics<double, Descriptor>(model_.omega);
+    }
+}
+
+template <template <typename U> class Descriptor>
+PalabosFluid<Descriptor>::PalabosFluid(const FluidModel& model, plb::plint nx, plb::plint ny, plb::plint nz)
+    : model_(model),
+      lattice_(nx, ny, nz, makeBulkDynamics()),
+      boundaryCondition_(plb::createLocalBoundaryCondition3D<double, Descriptor>()) {
+    lattice_.periodicity().toggleAll(true);
+    if constexpr (Descriptor<double>::ExternalField::sizeOfForce > 0) {
+        const auto& f = model_.bodyForce;
+        plb::setExternalVector(lattice_, lattice_.getBoundingBox(),
+                               Descriptor<double>::ExternalField::forceBeginsAt,
+                               plb::Array<double, 3>(f[0], f[1], f[2]));
+    }
+}
+
+template <template <typename U> class Descriptor>
+PalabosFluid<Descriptor>::~PalabosFluid() = default;
+
+template <template <typename U> class Descriptor>
+void PalabosFluid<Descriptor>::setBoundaries(const DomainBoundaries& boundaries) {
+    if (const std::string problem = boundaries.inconsistency(); !problem.empty()) {
+        throw std::invalid_argument(problem);
+    }
+    boundaries_ = boundaries;
+    const plb::Box3D d = lattice_.getBoundingBox();
+    for (int axis = 0; axis < 3; ++axis) {
+        lattice_.periodicity().toggle(axis,
+                                      boundaries[static_cast<Face>(2 * axis)] == FaceCondition::Periodic);
+    }
+    // Free-slip faces: specular-reflection ghost nodes. A node on several free-slip faces (an edge or a
+    // corner) reflects the normal components of all of them. Where a free-slip face meets a face of
+    // another non-periodic kind, the edge belongs to the other face (its box is not shrunk below).
+    // Boxes, not a DomainFunctional: the cells of the envelopes must get the same dynamics.
+    auto freeSlipBox = [&](int axes) {
+        plb::Box3D box = d;
+        plb::plint* lo[3] = {&box.x0, &box.y0, &box.z0};
+        plb::plint* hi[3] = {&box.x1, &box.y1, &box.z1};
+        for (int a = 0; a < 3; ++a) {
+            const FaceCondition low = boundaries[static_cast<Face>(2 * a)];
+            const FaceCondition high = boundaries[static_cast<Face>(2 * a + 1)];
+            auto claims = [](FaceCondition c) {
+                return c != FaceCondition::Periodic && c != FaceCondition::FreeSlip;
+            };
+            if (axes & (1 << a)) continue;  // set per side below
+            if (claims(low)) ++*lo[a];
+            if (claims(high)) --*hi[a];
+        }
+        return box;
+    };
+    for (int axes = 1; axes < 8; ++axes) {
+        for (int sides = 0; sides < 8; ++sides) {  // bit a: the high side of axis a
+            bool valid = true;
+            plb::Box3D box = freeSlipBox(axes);
+            plb::plint* lo[3] = {&box.x0, &box.y0, &box.z0};
+            plb::plint* hi[3] = {&box.x1, &box.y1, &box.z1};
+            for (int a = 0; a < 3 && valid; ++a) {
+                if (!(axes & (1 << a))) {
+                    if (sides & (1 << a)) valid = false;  // count each box once
+                    continue;
+                }
+                const bool high = sides & (1 << a);
+                if (boundaries[static_cast<Face>(2 * a + (high ? 1 : 0))] != FaceCondition::FreeSlip)
+                    valid = false;
+                if (high)
+                    *lo[a] = *hi[a];
+                else
+                    *hi[a] = *lo[a];
+            }
+            // A node on a free-slip face but also on another free-slip face is an edge: handled by the
+            // larger `axes`, which is defined later and so overwrites it.
+            if (valid && box.x0 <= box.x1 && box.y0 <= box.y1 && box.z0 <= box.z1) {
+                plb::defineDynamics(lattice_, box,
+                                    new SpecularReflection<double, Descriptor>(static_cast<double>(axes)));
+            }
+        }
+    }
+    // Edges belong to the face of the higher axis (z over y over x): x is the streamwise direction of
+    // the showCases, so an inlet or outlet never claims the edge it shares with a lateral wall.
+    for (int axis = 2; axis >= 0; --axis) {
+        for (int side = 0; side < 2; ++side) {
+            const Face face = static_cast<Face>(2 * axis + side);
+            const FaceCondition condition = boundaries[face];
+            if (condition == FaceCondition::Periodic) continue;
+            plb::Box3D box = detail::faceBox(d, face);
+            for (int other = axis + 1; other < 3; ++other) {
+                const FaceCondition o = boundaries[static_cast<Face>(2 * other)];
+                if (o == FaceCondition::Periodic || o == FaceCondition::FreeSlip) continue;
+                if (other == 1) {
+                    box.y0 = d.y0 + 1;
+                    box.y1 = d.y1 - 1;
+                }
+                if (other == 2) {
+                    box.z0 = d.z0 + 1;
+                    box.z1 = d.z1 - 1;
+                }
+            }
+            const auto& u = boundaries.inflowVelocity;
+            switch (condition) {
+                case FaceCondition::Velocity:
+                    boundaryCondition_->setVelocityConditionOnBlockBoundaries(lattice_, box);
+                    plb::setBoundaryVelocity(lattice_, box, plb::Array<double, 3>(u[0], u[1], u[2]));
+                    break;
+                case FaceCondition::Outflow:
+                    boundaryCondition_->setVelocityConditionOnBlockBoundaries(lattice_, box,
+                                                                              plb::boundary::outflow);
+                    break;
+                case FaceCondition::FreeSlip:
+                    break;  // ghost layers, below
+                case FaceCondition::NoSlip:
+                    plb::defineDynamics(lattice_, box, new plb::BounceBack<double, Descriptor>(1.0));
+                    break;
+                case FaceCondition::Periodic:
+                    break;
+            }
+        }
+    }
+}
+
+template <template <typename U> class Descriptor>
+void PalabosFluid<Descriptor>::addSolid(const InsideTest& inside) {
+    plb::defineDynamics(lattice_, lattice_.getBoundingBox(), new detail::InsideDomain(inside),
+                        new plb::BounceBack<double, Descriptor>(1.0));
+}
+
+template <template <typename U> class Descriptor>
+long PalabosFluid<Descriptor>::countSolidNodes(const InsideTest& inside) const {
+    const plb::Box3D d = lattice_.getBoundingBox();
+    long count = 0;
+    for (plb::plint x = d.x0; x <= d.x1; ++x)
+        for (plb::plint y = d.y0; y <= d.y1; ++y)
+            for (plb::plint z = d.z0; z <= d.z1; ++z)
+                if (inside(static_cast<double>(x), static_cast<double>(y), static_cast<double>(z))) ++count;
+    return count;
+}
+
+template <template <typename U> class Descriptor>
+void PalabosFluid<Descriptor>::initialize(const InitialState& state) {
+    plb::initializeAtEquilibrium(lattice_, lattice_.getBoundingBox(), detail::InitialStateFunction{state});
+    // Dirichlet faces keep their imposed velocity whatever the initial field says there.
+    const plb::Box3D d = lattice_.getBoundingBox();
+    const auto& u = boundaries_.inflowVelocity;
+    for (int f = 0; f < 6; ++f) {
+        if (boundaries_.faces[f] == FaceCondition::Velocity) {
+            plb::setBoundaryVelocity(lattice_, detail::faceBox(d, static_cast<Face>(f)),
+                                     plb::Array<double, 3>(u[0], u[1], u[2]));
+        }
+    }
+    lattice_.initialize();
+}
+
+template <template <typename U> class Descriptor>
+FluidFields PalabosFluid<Descriptor>::computeFields() {
+    FluidFields fields;
+    const plb::Box3D d = lattice_.getBoundingBox();
+    fields.velocity = std::make_unique<plb::MultiTensorField3D<double, 3>>(lattice_);
+    fields.vorticity = std::make_unique<plb::MultiTensorField3D<double, 3>>(lattice_);
+    fields.density = std::make_unique<plb::MultiScalarField3D<double>>(lattice_);
+    plb::computeVelocity(lattice_, *fields.velocity, d);
+    plb::computeDensity(lattice_, *fields.density, d);
+    plb::computeVorticity(*fields.velocity, *fields.vorticity, d);
+    return fields;
+}
+
+template <template <typename U> class Descriptor>
+double PalabosFluid<Descriptor>::averageEnergy() {
+    return plb::computeAverageEnergy(lattice_);
+}
+
+template <template <typename U> class Descriptor>
+double PalabosFluid<Descriptor>::averageDensity() {
+    return plb::computeAverageDensity(lattice_);
+}
+
+template <template <typename U> class Descriptor>
+std::vector<Vec3> PalabosFluid<Descriptor>::velocities(const plb::Box3D& box) {
+    plb::MultiTensorField3D<double, 3> velocity(lattice_);
+    plb::computeVelocity(lattice_, velocity, box);
+    const auto& management = velocity.getMultiBlockManagement();
+    std::vector<double> flat(3 * static_cast<std::size_t>(box.nCells()), 0.0);
+    for (plb::plint blockId : management.getLocalInfo().getBlocks()) {
+        plb::Box3D part;
+        if (!plb::intersect(management.getBulk(blockId), box, part)) continue;
+        const auto& component = velocity.getComponent(blockId);
+        const plb::Dot3D offset = component.getLocation();
+        for (plb::plint z = part.z0; z <= part.z1; ++z)
+            for (plb::plint y = part.y0; y <= part.y1; ++y)
+                for (plb::plint x = part.x0; x <= part.x1; ++x) {
+                    const auto& v = component.get(x - offset.x, y - offset.y, z - offset.z);
+                    const std::size_t i = static_cast<std::size_t>(
+                        ((z - box.z0) * box.getNy() + (y - box.y0)) * box.getNx() + (x - box.x0));
+                    for (int c = 0; c < 3; ++c) flat[3 * i + c] = v[c];
+                }
+    }
+    // Each node lies in the bulk of exactly one block, so a sum gathers the field exactly.
+    MPI_Allreduce(MPI_IN_PLACE, flat.data(), static_cast<int>(flat.size()), MPI_DOUBLE, MPI_SUM,
+                  MPI_COMM_WORLD);
+    std::vector<Vec3> result(static_cast<std::size_t>(box.nCells()));
+    for (std::size_t i = 0; i < result.size(); ++i)
+        result[i] = {flat[3 * i], flat[3 * i + 1], flat[3 * i + 2]};
+    return result;
+}
+
+}  // namespace pibm

@@ -1,0 +1,73 @@
+#!/usr/bin/env bash
+# Installs the Debian packages palabos-ibm needs, only those missing, and says what and why.
+# Idempotent: on a machine that has everything it prints nothing and changes nothing.
+# Sourced by scripts/run.sh and scripts/test.sh; can be run alone.
+set -euo pipefail
+
+# package  why
+PIBM_PACKAGES=(
+  "cmake:build system"
+  "g++:C++17 compiler"
+  "make:build tool"
+  "libplb-dev:Palabos 1.5, the lattice Boltzmann library the plugin extends"
+  "libeigen3-dev:sparse linear algebra for the solid solver"
+  "libtinyxml-dev:XML reader used by Palabos"
+  "libopenmpi-dev:MPI for parallel runs"
+  "openmpi-bin:mpirun"
+  "libhdf5-openmpi-dev:parallel HDF5 for field output"
+  "libgtest-dev:GoogleTest, for scripts/test.sh"
+  "libbenchmark-dev:Google Benchmark, for benchmarks/"
+)
+
+pibm_missing_packages() {
+  local entry pkg
+  for entry in "${PIBM_PACKAGES[@]}"; do
+    pkg=${entry%%:*}
+    if ! dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null | grep -q "install ok installed"; then
+      echo "$entry"
+    fi
+  done
+}
+
+pibm_install_deps() {
+  local missing
+  mapfile -t missing < <(pibm_missing_packages)
+  [ ${#missing[@]} -eq 0 ] && return 0
+  echo "palabos-ibm: installing missing Debian packages:"
+  local names=() entry
+  for entry in "${missing[@]}"; do
+    echo "  ${entry%%:*}  (${entry#*:})"
+    names+=("${entry%%:*}")
+  done
+  local sudo=""
+  if [ "$(id -u)" -ne 0 ]; then
+    if command -v sudo >/dev/null; then sudo="sudo"; else
+      echo "error: not root and no sudo; install them with: apt-get install ${names[*]}" >&2; return 1
+    fi
+  fi
+  # Package lists are absent on a fresh image: update them first, once.
+  if [ -z "$(ls -A /var/lib/apt/lists 2>/dev/null | grep -v -e lock -e partial)" ]; then
+    $sudo apt-get update -qq
+  fi
+  if ! DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${names[@]}" >/tmp/pibm-apt.log 2>&1; then
+    # Stale lists: update and try once more.
+    $sudo apt-get update -qq
+    DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${names[@]}" \
+      >/tmp/pibm-apt.log 2>&1 || { echo "error: apt-get install failed, see /tmp/pibm-apt.log" >&2; return 1; }
+  fi
+  echo "palabos-ibm: packages installed."
+}
+
+# Configure (Release) and build in build/, with all cores.
+pibm_build() {
+  local root=$1; shift
+  local jobs; jobs=$(nproc)
+  cmake -S "$root" -B "$root/build" -DCMAKE_BUILD_TYPE=Release "$@" >"$root/build-configure.log" 2>&1 || {
+    cat "$root/build-configure.log" >&2; echo "error: cmake configure failed" >&2; return 1; }
+  rm -f "$root/build-configure.log"
+  cmake --build "$root/build" -j "$jobs"
+}
+
+if [ "${BASH_SOURCE[0]}" = "$0" ]; then
+  pibm_install_deps
+fi

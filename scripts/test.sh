@@ -1,0 +1,19 @@
+#!/usr/bin/env bash
+# scripts/test.sh [ctest arguments...]
+# Installs what is missing, builds everything (Release) in build/, and runs the whole suite with
+# ctest: unit tests, physics tests, and MPI tests under mpirun -np 2. Non-zero exit on any failure.
+set -euo pipefail
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+source "$root/scripts/deps.sh"
+pibm_install_deps
+start=$(date +%s)
+pibm_build "$root" -DPIBM_BUILD_TESTS=ON
+built=$(date +%s)
+cd "$root/build"
+set +e
+ctest --output-on-failure -j "$(nproc)" "$@"
+status=$?
+set -e
+end=$(date +%s)
+echo "palabos-ibm: build $((built - start)) s, tests $((end - built)) s"
+exit $status

@@ -1,0 +1,12 @@
+# Each showCase is a folder with <name>.cpp and <name>.xml, built into build/showCases/<name>/<name>.
+file(GLOB showcase_dirs LIST_DIRECTORIES true CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*")
+foreach(dir IN LISTS showcase_dirs)
+  if(IS_DIRECTORY ${dir})
+    get_filename_component(name ${dir} NAME)
+    if(EXISTS ${dir}/${name}.cpp)
+      add_executable(${name} ${dir}/${name}.cpp)
+      target_link_libraries(${name} PRIVATE palabos_ibm pibm_warnings)
+      set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/${name})
+    endif()
+  endif()
+endforeach()

@@ -1,0 +1,46 @@
+# Test suite: GoogleTest executables registered with CTest. MPI tests run under mpirun.
+find_package(GTest REQUIRED)
+
+set(PIBM_MPIEXEC ${MPIEXEC_EXECUTABLE})
+set(PIBM_MPIEXEC_FLAGS ${MPIEXEC_PREFLAGS})
+# Open MPI refuses to run as root without this flag; CI and containers run as root.
+execute_process(COMMAND id -u OUTPUT_VARIABLE PIBM_UID OUTPUT_STRIP_TRAILING_WHITESPACE)
+if(PIBM_UID STREQUAL "0")
+  list(APPEND PIBM_MPIEXEC_FLAGS --allow-run-as-root)
+endif()
+list(APPEND PIBM_MPIEXEC_FLAGS --oversubscribe)
+
+add_library(pibm_test_main OBJECT testMain.cpp)
+target_link_libraries(pibm_test_main PUBLIC palabos_ibm GTest::gtest)
+
+# pibm_add_test(<name> SOURCES <files...> [NP <ranks...>] [LABELS <labels...>] [TIMEOUT <s>])
+# Builds one gtest executable and registers it once per rank count (default: 1 rank).
+function(pibm_add_test name)
+  cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;NP;LABELS" ${ARGN})
+  if(NOT ARG_NP)
+    set(ARG_NP 1)
+  endif()
+  if(NOT ARG_TIMEOUT)
+    set(ARG_TIMEOUT 600)
+  endif()
+  add_executable(${name} ${ARG_SOURCES} $<TARGET_OBJECTS:pibm_test_main>)
+  target_link_libraries(${name} PRIVATE palabos_ibm GTest::gtest pibm_warnings)
+  foreach(np IN LISTS ARG_NP)
+    set(test_name ${name})
+    if(NOT np EQUAL 1)
+      set(test_name ${name}_np${np})
+    endif()
+    add_test(NAME ${test_name}
+             COMMAND ${PIBM_MPIEXEC} ${PIBM_MPIEXEC_FLAGS} ${MPIEXEC_NUMPROC_FLAG} ${np} $<TARGET_FILE:${name}>
+             WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+    set_tests_properties(${test_name} PROPERTIES TIMEOUT ${ARG_TIMEOUT} PROCESSORS ${np}
+                         LABELS "${ARG_LABELS};np${np}")
+  endforeach()
+endfunction()
+
+add_subdirectory(core)
+add_subdirectory(scene)
+add_subdirectory(units)
+add_subdirectory(fluid)
+add_subdirectory(io)
+add_subdirectory(mpi)

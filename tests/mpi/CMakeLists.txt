@@ -1,0 +1,57 @@
+# Whole-program tests: rank independence, the assembled stage lists, and bad input. They run the
+# demo showCase the way a user does.
+set(demo $<TARGET_FILE:obstacleChannel>)
+set(demoScene ${PROJECT_SOURCE_DIR}/showCases/obstacleChannel/obstacleChannel.xml)
+set(work ${CMAKE_CURRENT_BINARY_DIR}/work)
+
+# --- Rank independence: 1 vs 2 ranks, fields to 1e-12 relative -------------------------------------
+# Bounce-back walls with a sphere (D3Q19) and far-field velocity walls with LES (D3Q27).
+set(rank_D3Q19 obstacle.shape=sphere domain.lateral=noSlip)
+set(rank_D3Q27 domain.lateral=velocity fluid.les=true)
+foreach(lattice D3Q19 D3Q27)
+  add_test(NAME rankIndependence_${lattice}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/rankIndependence.sh ${demo} ${demoScene}
+                   $<TARGET_FILE:compareFields> ${work}/ranks_${lattice} ${PIBM_MPIEXEC} ${PIBM_MPIEXEC_FLAGS}
+                   -- numerics.endTime=1 output.fieldsEvery=1 fluid.lattice=${lattice} domain.size=8\ 3\ 3
+                   obstacle.center=2.5\ 1.5\ 1.5 ${rank_${lattice}})
+  set_tests_properties(rankIndependence_${lattice} PROPERTIES PROCESSORS 2 TIMEOUT 300 LABELS "mpi;np2")
+endforeach()
+
+# --- The assembled stage list follows the scene's effects -------------------------------------------
+function(pibm_stage_test name regex)
+  add_test(NAME stages_${name} COMMAND ${demo} ${demoScene} --dry-run ${ARGN})
+  set_tests_properties(stages_${name} PROPERTIES PASS_REGULAR_EXPRESSION "${regex}" TIMEOUT 60)
+endfunction()
+function(pibm_stage_absent name regex)
+  add_test(NAME stagesAbsent_${name} COMMAND ${demo} ${demoScene} --dry-run ${ARGN})
+  set_tests_properties(stagesAbsent_${name} PROPERTIES FAIL_REGULAR_EXPRESSION "${regex}" TIMEOUT 60)
+endfunction()
+# Default scene: plain BGK on D3Q19, no forcing, no LES; three stages.
+pibm_stage_test(default "assembled stages \\(3\\):[^\n]*\n +1\\. collide-and-stream +D3Q19 BGK +\\(every step\\)\n +2\\. diagnostics[^\n]*\n +3\\. fields-output")
+pibm_stage_absent(defaultNoLesNoForcing "Smagorinsky|Guo-forced")
+# LES only when asked for.
+pibm_stage_test(les "1\\. collide-and-stream +D3Q27 Smagorinsky BGK \\(c_s = 0\\.12\\)" fluid.les=true fluid.smagorinsky=0.12 fluid.lattice=D3Q27)
+# No field output stage when output.fieldsEvery = 0.
+pibm_stage_test(noFields "assembled stages \\(2\\):" output.fieldsEvery=0)
+pibm_stage_absent(noFields "fields-output" output.fieldsEvery=0)
+# A dry run writes nothing.
+add_test(NAME dryRunWritesNothing COMMAND bash -c "rm -rf '${work}/dry' && '${demo}' '${demoScene}' --dry-run output.dir='${work}/dry' && test ! -e '${work}/dry'")
+
+# --- Bad input: message names file and key, exit non-zero, nothing written ---------------------------
+function(pibm_bad_input name regex scene)
+  add_test(NAME badInput_${name} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/badInput.sh ${demo} ${work}/bad_${name}
+                                         "${regex}" "${scene}" ${ARGN})
+  set_tests_properties(badInput_${name} PROPERTIES TIMEOUT 60)
+endfunction()
+set(ok "<scene><flow><Re>40</Re></flow><numerics><endTime>1</endTime></numerics></scene>")
+pibm_bad_input(malformedXml "scene.xml.*malformed XML" "<scene><flow><Re>40</Re></flow><numerics>")
+pibm_bad_input(unknownElement "flow.Rey.*flow.Re" "<scene><flow><Rey>40</Rey></flow><numerics><endTime>1</endTime></numerics></scene>")
+pibm_bad_input(unknownOverride "flow.Ree.*flow.Re" "${ok}" flow.Ree=3)
+pibm_bad_input(missingRequired "numerics.endTime" "<scene><flow><Re>40</Re></flow></scene>")
+pibm_bad_input(wrongType "flow.Re.*abc" "${ok}" flow.Re=abc)
+pibm_bad_input(badChoice "fluid.lattice.*D3Q19, D3Q27" "${ok}" fluid.lattice=D3Q15)
+pibm_bad_input(tauTooClose "flow.Re.*tau" "${ok}" flow.Re=5000)
+pibm_bad_input(machTooHigh "numerics.latticeVelocity.*Mach" "${ok}" numerics.latticeVelocity=0.25)
+pibm_bad_input(obstacleOutside "obstacle.center.*outside the domain" "${ok}" obstacle.center=20\ 2\ 2)
+pibm_bad_input(outputNotWritable "output.dir.*/proc/pibm" "${ok}" output.dir=/proc/pibm/out)
+pibm_bad_input(missingFile "nowhere.xml" "@${work}/nowhere.xml")

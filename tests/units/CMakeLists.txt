@@ -1,0 +1,2 @@
+# tests for palabos-ibm/units
+pibm_add_test(unitsTests SOURCES unitConverterTest.cpp)
