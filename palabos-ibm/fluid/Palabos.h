@@ -18,38 +18,40 @@
 #error "Palabos 1.5's DEF meshes do not compile under C++17: build this unit with pibm_gnu14_unit()."
 #endif
 
-#include <algorithm/headers3D.h>
-#include <atomicBlock/headers3D.h>
+// clang-format off (the order matters: it is palabos3D.h's)
+#include <core/globalDefs.h>
+#include <parallelism/headers3D.h>
+#include <latticeBoltzmann/headers3D.h>
+#include <core/headers3D.h>
 #include <basicDynamics/headers3D.h>
 #include <boundaryCondition/headers3D.h>
-#include <coProcessors/headers3D.h>
 #include <complexDynamics/headers3D.h>
-#include <core/globalDefs.h>
-#include <core/headers3D.h>
-#include <dataProcessors/headers3D.h>
-#include <finiteDifference/headers3D.h>
-#include <io/headers3D.h>
-#include <latticeBoltzmann/headers3D.h>
-#include <libraryInterfaces/headers3D.h>
-#include <multiBlock/headers3D.h>
 #include <multiPhysics/freeSurfaceUtil3D.h>  // twoPhaseFlag, used by offLattice/immersedWalls3D.hh
-#include <offLattice/headers3D.h>
-#include <parallelism/headers3D.h>
+#include <io/headers3D.h>
+#include <atomicBlock/headers3D.h>
+#include <multiBlock/headers3D.h>
+#include <algorithm/headers3D.h>
+#include <dataProcessors/headers3D.h>
 #include <particles/headers3D.h>
+#include <offLattice/headers3D.h>
+#include <libraryInterfaces/headers3D.h>
+#include <finiteDifference/headers3D.h>
+#include <coProcessors/headers3D.h>
 
-#include <algorithm/headers3D.hh>
-#include <atomicBlock/headers3D.hh>
+#include <parallelism/headers3D.hh>
+#include <latticeBoltzmann/headers3D.hh>
+#include <core/headers3D.hh>
 #include <basicDynamics/headers3D.hh>
 #include <boundaryCondition/headers3D.hh>
-#include <coProcessors/headers3D.hh>
 #include <complexDynamics/headers3D.hh>
-#include <core/headers3D.hh>
-#include <dataProcessors/headers3D.hh>
-#include <finiteDifference/headers3D.hh>
 #include <io/headers3D.hh>
-#include <latticeBoltzmann/headers3D.hh>
-#include <libraryInterfaces/headers3D.hh>
+#include <atomicBlock/headers3D.hh>
 #include <multiBlock/headers3D.hh>
-#include <offLattice/headers3D.hh>
-#include <parallelism/headers3D.hh>
+#include <algorithm/headers3D.hh>
+#include <dataProcessors/headers3D.hh>
 #include <particles/headers3D.hh>
+#include <offLattice/headers3D.hh>
+#include <libraryInterfaces/headers3D.hh>
+#include <finiteDifference/headers3D.hh>
+#include <coProcessors/headers3D.hh>
+// clang-format on
