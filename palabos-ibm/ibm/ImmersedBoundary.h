@@ -1,0 +1,77 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// Multi-direct-forcing immersed boundary (Wang, Fan & Luo 2008; Suzuki & Inamuro 2011) on the fluid.
+// Descriptor-free: the algorithm lives here, on a MarkerField; the lattice side (NodeAccess, per
+// descriptor in PalabosImmersedBoundary) only fills u' and rho and applies the Eulerian force G.
+//
+// One step, after collide-and-stream (applyForcing):
+//   u'  = moments of the streamed populations, without this step's force
+//   g_0 = rho (U_k - I[u']) / c                                   (eq. 6 of the paper for c = 1)
+//   l times:  G = S[g];  u = u' + c G / rho;  g += rho (U_k - I[u]) / c
+//   G = S[g] enters the populations:
+//     Guo    (default) G is the external force of the next Guo-forced collision. Palabos' velocity of
+//            a Guo cell is (sum f c + F/2) / rho, so the velocity gain is c = 1/2;
+//     direct f_a += 3 w_a c_a . G right away (eq. 5 of the paper, dx = dt = 1): gain c = 1.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "palabos-ibm/ibm/DeltaKernel.h"
+#include "palabos-ibm/ibm/Marker.h"
+#include "palabos-ibm/ibm/MarkerField.h"
+
+namespace plb {
+class MultiBlock3D;
+}
+
+namespace pibm {
+
+class Fluid;
+
+enum class ForcingScheme { Guo, Direct };
+ForcingScheme parseForcingScheme(const std::string& name);  // guo|direct; std::invalid_argument
+std::string toString(ForcingScheme scheme);
+
+struct IbmParameters {
+    DeltaKernel kernel{KernelKind::Peskin4};
+    int iterations = 5;  // l, the multi-direct-forcing iterations
+    ForcingScheme scheme = ForcingScheme::Guo;
+    std::string describe() const;  // "MDF l = 5, peskin4 kernel, Guo forcing"
+};
+
+class ImmersedBoundary {
+public:
+    virtual ~ImmersedBoundary();
+    ImmersedBoundary(const ImmersedBoundary&) = delete;
+    ImmersedBoundary& operator=(const ImmersedBoundary&) = delete;
+
+    const IbmParameters& parameters() const { return parameters_; }
+    double velocityGain() const { return parameters_.scheme == ForcingScheme::Guo ? 0.5 : 1.0; }
+    MarkerField& field() { return field_; }
+    const MarkerField& field() const { return field_; }
+
+    // Collective. The markers of every body, the same list on every rank; again whenever they move.
+    void setMarkers(std::vector<Marker> markers) { field_.setMarkers(std::move(markers)); }
+    const std::vector<Marker>& markers() const { return field_.markers(); }
+
+    // Collective: the forcing of one step, after collide-and-stream.
+    void applyForcing();
+    // Collective: mean |U_k - u(X_k)| / referenceSpeed of the field the last applyForcing left.
+    double measureSlip(double referenceSpeed);
+
+protected:
+    ImmersedBoundary(const plb::MultiBlock3D& lattice, IbmParameters parameters);
+    virtual void computeFluidVelocity() = 0;  // u', rho over field().supportBox()
+    virtual void applyEulerianForce() = 0;    // G into the populations over field().clearingBox()
+
+private:
+    IbmParameters parameters_;
+    MarkerField field_;
+};
+
+// The immersed boundary on a Palabos fluid. Guo forcing needs a forced fluid (FluidModel.forced);
+// the direct scheme works on either. std::invalid_argument otherwise. After fluid.setBoundaries().
+std::unique_ptr<ImmersedBoundary> makeImmersedBoundary(Fluid& fluid, const IbmParameters& parameters);
+
+}  // namespace pibm

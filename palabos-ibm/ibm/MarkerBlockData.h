@@ -1,0 +1,32 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// What one block of the marker container holds: every marker (or periodic image of one) whose kernel
+// support touches the block's bulk. A marker near a block boundary is held by several blocks, which
+// compute its interpolation and force update redundantly, on identical data in identical order, so
+// that all copies agree to the bit. Exactly one held copy of each marker is `owned`: the image inside
+// the domain, in the block whose bulk holds the node nearest to it. Reductions count owned copies only.
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include "palabos-ibm/fluid/Palabos.h"
+#include "palabos-ibm/ibm/Marker.h"
+
+namespace pibm {
+
+struct HeldMarker {
+    std::size_t index = 0;              // into the marker list of the MarkerField
+    Vec3 position{0.0, 0.0, 0.0};       // of this image, absolute lattice coordinates
+    Vec3 force{0.0, 0.0, 0.0};          // this copy of g_k
+    Vec3 interpolated{0.0, 0.0, 0.0};   // u(X_k) of the last interpolation
+    double density = 1.0;               // rho(X_k) of the last interpolation
+    bool owned = false;
+};
+
+class MarkerBlockData final : public plb::ContainerBlockData {
+public:
+    std::vector<HeldMarker> markers;
+    MarkerBlockData* clone() const override { return new MarkerBlockData(*this); }
+};
+
+}  // namespace pibm

@@ -1,0 +1,60 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// The narrow way in which the immersed boundary reaches the fluid: the nodes of a block, the velocity
+// at a node, a force at a node. Everything the IBM does to a lattice goes through here, so that another
+// lattice (a structure-of-arrays one) can replace Palabos' cells by providing the same few calls.
+// Absolute lattice coordinates.
+#pragma once
+
+#include "palabos-ibm/fluid/Palabos.h"
+#include "palabos-ibm/ibm/Marker.h"
+
+namespace pibm {
+
+template <template <typename U> class Descriptor>
+class NodeAccess {
+public:
+    using Lattice = plb::BlockLattice3D<double, Descriptor>;
+    static constexpr bool hasExternalForce = Descriptor<double>::ExternalField::sizeOfForce > 0;
+
+    explicit NodeAccess(Lattice& lattice) : lattice_(lattice), origin_(lattice.getLocation()) {}
+
+    // The nodes this block stores, its envelope included.
+    plb::Box3D nodes() const {
+        return lattice_.getBoundingBox().shift(origin_.x, origin_.y, origin_.z);
+    }
+
+    // Density and velocity from the populations alone: without the force the next Guo collision adds
+    // (Palabos' computeVelocity on Guo dynamics would add F/2). Boundary dynamics report their own.
+    void densityAndVelocity(plb::plint x, plb::plint y, plb::plint z, double& rho, Vec3& u) const {
+        const plb::Cell<double, Descriptor>& cell = lattice_.get(x - origin_.x, y - origin_.y, z - origin_.z);
+        double rhoBar = 0.0;
+        plb::Array<double, 3> j;
+        cell.getDynamics().computeRhoBarJ(cell, rhoBar, j);
+        rho = Descriptor<double>::fullRho(rhoBar);
+        for (int c = 0; c < 3; ++c) u[c] = j[c] / rho;
+    }
+
+    // The force density of the next (Guo-forced) collision.
+    void setForce(plb::plint x, plb::plint y, plb::plint z, const Vec3& force) {
+        static_assert(hasExternalForce, "setForce needs a forced descriptor");
+        plb::Cell<double, Descriptor>& cell = lattice_.get(x - origin_.x, y - origin_.y, z - origin_.z);
+        double* f = cell.getExternal(Descriptor<double>::ExternalField::forceBeginsAt);
+        for (int c = 0; c < 3; ++c) f[c] = force[c];
+    }
+
+    // Adds the momentum g dt to the node at once: f_a += 3 w_a c_a . g (eq. 5 of the paper).
+    void addMomentum(plb::plint x, plb::plint y, plb::plint z, const Vec3& g) {
+        using D = Descriptor<double>;
+        plb::Cell<double, Descriptor>& cell = lattice_.get(x - origin_.x, y - origin_.y, z - origin_.z);
+        for (plb::plint a = 0; a < D::q; ++a) {
+            const double cg = D::c[a][0] * g[0] + D::c[a][1] * g[1] + D::c[a][2] * g[2];
+            cell[a] += D::invCs2 * D::t[a] * cg;
+        }
+    }
+
+private:
+    Lattice& lattice_;
+    plb::Dot3D origin_;
+};
+
+}  // namespace pibm

@@ -1,0 +1,100 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// Template definitions of PalabosImmersedBoundary; included only by the per-descriptor units.
+#pragma once
+
+#include <stdexcept>
+
+#include "palabos-ibm/ibm/NodeAccess.h"
+#include "palabos-ibm/ibm/PalabosImmersedBoundary.h"
+
+namespace pibm {
+namespace detail {
+
+// blocks: lattice, u', rho. u' and rho of the streamed populations on the domain.
+template <template <typename U> class Descriptor>
+class FluidVelocityFunctional final : public plb::BoxProcessingFunctional3D {
+public:
+    void processGenericBlocks(plb::Box3D domain, std::vector<plb::AtomicBlock3D*> blocks) override {
+        NodeAccess<Descriptor> nodes(dynamic_cast<plb::BlockLattice3D<double, Descriptor>&>(*blocks[0]));
+        auto& velocity = dynamic_cast<plb::TensorField3D<double, 3>&>(*blocks[1]);
+        auto& density = dynamic_cast<plb::ScalarField3D<double>&>(*blocks[2]);
+        const plb::Dot3D l = blocks[0]->getLocation(), ov = velocity.getLocation(), od = density.getLocation();
+        for (plb::plint x = domain.x0 + l.x; x <= domain.x1 + l.x; ++x)
+            for (plb::plint y = domain.y0 + l.y; y <= domain.y1 + l.y; ++y)
+                for (plb::plint z = domain.z0 + l.z; z <= domain.z1 + l.z; ++z) {
+                    double rho = 1.0;
+                    Vec3 u{};
+                    nodes.densityAndVelocity(x, y, z, rho, u);
+                    density.get(x - od.x, y - od.y, z - od.z) = rho;
+                    auto& v = velocity.get(x - ov.x, y - ov.y, z - ov.z);
+                    for (int c = 0; c < 3; ++c) v[c] = u[c];
+                }
+    }
+    FluidVelocityFunctional* clone() const override { return new FluidVelocityFunctional(*this); }
+    void getTypeOfModification(std::vector<plb::modif::ModifT>& modified) const override {
+        modified[0] = plb::modif::nothing;
+        modified[1] = plb::modif::staticVariables;
+        modified[2] = plb::modif::staticVariables;
+    }
+};
+
+// blocks: lattice, G. Guo: the external force becomes bodyForce + G; direct: eq. (5).
+template <template <typename U> class Descriptor>
+class EulerianForceFunctional final : public plb::BoxProcessingFunctional3D {
+public:
+    EulerianForceFunctional(ForcingScheme scheme, const Vec3& bodyForce) : scheme_(scheme), bodyForce_(bodyForce) {}
+    void processGenericBlocks(plb::Box3D domain, std::vector<plb::AtomicBlock3D*> blocks) override {
+        NodeAccess<Descriptor> nodes(dynamic_cast<plb::BlockLattice3D<double, Descriptor>&>(*blocks[0]));
+        const auto& force = dynamic_cast<const plb::TensorField3D<double, 3>&>(*blocks[1]);
+        const plb::Dot3D l = blocks[0]->getLocation(), of = force.getLocation();
+        for (plb::plint x = domain.x0 + l.x; x <= domain.x1 + l.x; ++x)
+            for (plb::plint y = domain.y0 + l.y; y <= domain.y1 + l.y; ++y)
+                for (plb::plint z = domain.z0 + l.z; z <= domain.z1 + l.z; ++z) {
+                    const auto& g = force.get(x - of.x, y - of.y, z - of.z);
+                    if constexpr (NodeAccess<Descriptor>::hasExternalForce) {
+                        if (scheme_ == ForcingScheme::Guo) {
+                            nodes.setForce(x, y, z, {bodyForce_[0] + g[0], bodyForce_[1] + g[1], bodyForce_[2] + g[2]});
+                            continue;
+                        }
+                    }
+                    if (g[0] != 0.0 || g[1] != 0.0 || g[2] != 0.0) nodes.addMomentum(x, y, z, {g[0], g[1], g[2]});
+                }
+    }
+    EulerianForceFunctional* clone() const override { return new EulerianForceFunctional(*this); }
+    void getTypeOfModification(std::vector<plb::modif::ModifT>& modified) const override {
+        modified[0] = plb::modif::staticVariables;  // the envelopes collide too: they need the force
+        modified[1] = plb::modif::nothing;
+    }
+
+private:
+    ForcingScheme scheme_;
+    Vec3 bodyForce_;
+};
+
+}  // namespace detail
+
+template <template <typename U> class Descriptor>
+PalabosImmersedBoundary<Descriptor>::PalabosImmersedBoundary(PalabosFluid<Descriptor>& fluid,
+                                                             const IbmParameters& parameters)
+    : ImmersedBoundary(fluid.lattice(), parameters), fluid_(fluid) {
+    if (parameters.scheme == ForcingScheme::Guo && !NodeAccess<Descriptor>::hasExternalForce) {
+        throw std::invalid_argument(
+            "Guo forcing of the immersed boundary needs a forced lattice (FluidModel.forced = true)");
+    }
+}
+
+template <template <typename U> class Descriptor>
+void PalabosImmersedBoundary<Descriptor>::computeFluidVelocity() {
+    plb::applyProcessingFunctional(
+        new detail::FluidVelocityFunctional<Descriptor>(), field().supportBox(),
+        std::vector<plb::MultiBlock3D*>{&fluid_.lattice(), &field().velocity(), &field().density()});
+}
+
+template <template <typename U> class Descriptor>
+void PalabosImmersedBoundary<Descriptor>::applyEulerianForce() {
+    plb::applyProcessingFunctional(
+        new detail::EulerianForceFunctional<Descriptor>(parameters().scheme, fluid_.model().bodyForce),
+        field().clearingBox(), std::vector<plb::MultiBlock3D*>{&fluid_.lattice(), &field().force()});
+}
+
+}  // namespace pibm

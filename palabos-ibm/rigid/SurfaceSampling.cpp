@@ -1,0 +1,118 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+#include "palabos-ibm/rigid/SurfaceSampling.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+
+namespace pibm {
+namespace {
+
+constexpr double pi = 3.14159265358979323846;
+
+long countFor(double length, double spacing, long minimum = 1) {
+    if (!(spacing > 0.0)) throw std::invalid_argument("marker spacing must be positive");
+    return std::max(minimum, static_cast<long>(std::ceil(length / spacing - 1e-9)));
+}
+
+double norm(const Vec3& v) {
+    return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+}
+
+Vec3 cross(const Vec3& a, const Vec3& b) {
+    return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+
+void appendDisc(std::vector<SurfacePoint>& out, double radius, double z, double spacing) {
+    const long rings = countFor(radius, spacing);
+    const double dr = radius / static_cast<double>(rings);
+    for (long i = 0; i < rings; ++i) {
+        const double r = (static_cast<double>(i) + 0.5) * dr;
+        const long n = countFor(2.0 * pi * r, spacing, 3);
+        const double area = 2.0 * pi * r * dr / static_cast<double>(n);
+        for (long j = 0; j < n; ++j) {
+            const double t = 2.0 * pi * (static_cast<double>(j) + 0.5 * static_cast<double>(i % 2)) / n;
+            out.push_back({{r * std::cos(t), r * std::sin(t), z}, area});
+        }
+    }
+}
+
+}  // namespace
+
+std::vector<SurfacePoint> cylinderSurface(double radius, double length, double spacing) {
+    const long nt = countFor(2.0 * pi * radius, spacing, 8);
+    const long nz = countFor(length, spacing);
+    const double area = (2.0 * pi * radius / nt) * (length / nz);
+    std::vector<SurfacePoint> out;
+    out.reserve(static_cast<std::size_t>(nt * nz));
+    for (long k = 0; k < nz; ++k) {
+        const double z = (static_cast<double>(k) + 0.5) * length / nz - 0.5 * length;
+        for (long i = 0; i < nt; ++i) {
+            const double t = 2.0 * pi * (static_cast<double>(i) + 0.5) / nt;
+            out.push_back({{radius * std::cos(t), radius * std::sin(t), z}, area});
+        }
+    }
+    return out;
+}
+
+std::vector<SurfacePoint> shaftSurface(double radius, double length, double spacing) {
+    std::vector<SurfacePoint> out = cylinderSurface(radius, length, spacing);
+    appendDisc(out, radius, -0.5 * length, spacing);
+    appendDisc(out, radius, 0.5 * length, spacing);
+    return out;
+}
+
+std::vector<SurfacePoint> sphereSurface(double radius, double spacing) {
+    const double total = 4.0 * pi * radius * radius;
+    const long n = std::max(12L, std::lround(total / (spacing * spacing)));
+    const double golden = pi * (3.0 - std::sqrt(5.0));
+    std::vector<SurfacePoint> out;
+    out.reserve(static_cast<std::size_t>(n));
+    for (long i = 0; i < n; ++i) {
+        const double z = 1.0 - (2.0 * static_cast<double>(i) + 1.0) / static_cast<double>(n);
+        const double r = std::sqrt(std::max(0.0, 1.0 - z * z));
+        const double t = golden * static_cast<double>(i);
+        out.push_back({{radius * r * std::cos(t), radius * r * std::sin(t), radius * z}, total / n});
+    }
+    return out;
+}
+
+std::vector<SurfacePoint> plateSurface(const Vec3& a, const Vec3& b, double spacing) {
+    const long na = countFor(norm(a), spacing), nb = countFor(norm(b), spacing);
+    const double area = norm(cross(a, b)) / static_cast<double>(na * nb);
+    std::vector<SurfacePoint> out;
+    out.reserve(static_cast<std::size_t>(na * nb));
+    for (long i = 0; i < na; ++i)
+        for (long j = 0; j < nb; ++j) {
+            const double s = (static_cast<double>(i) + 0.5) / na - 0.5;
+            const double t = (static_cast<double>(j) + 0.5) / nb - 0.5;
+            out.push_back({{s * a[0] + t * b[0], s * a[1] + t * b[1], s * a[2] + t * b[2]}, area});
+        }
+    return out;
+}
+
+std::vector<SurfacePoint> impellerSurface(int blades, double hubRadius, double radius, double height,
+                                          double spacing) {
+    std::vector<SurfacePoint> out;
+    const double span = radius - hubRadius;
+    for (int b = 0; b < blades; ++b) {
+        const double t = 2.0 * pi * b / blades;
+        const Vec3 radial{std::cos(t), std::sin(t), 0.0};
+        const double mid = hubRadius + 0.5 * span;
+        for (SurfacePoint p :
+             plateSurface({span * radial[0], span * radial[1], 0.0}, {0.0, 0.0, height}, spacing)) {
+            for (int c = 0; c < 2; ++c) p.position[c] += mid * radial[c];
+            out.push_back(p);
+        }
+    }
+    return out;
+}
+
+double totalArea(const std::vector<SurfacePoint>& surface) {
+    double a = 0.0;
+    for (const SurfacePoint& p : surface) a += p.area;
+    return a;
+}
+
+}  // namespace pibm

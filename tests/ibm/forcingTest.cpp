@@ -1,0 +1,103 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// Multi-direct forcing on a fluid (1 and 2 ranks): a square flat plate, normal to a uniform stream, in a
+// periodic box.
+//  - the total Eulerian force sum_x G(x) equals the total Lagrangian force sum_k g_k dV_k to round-off
+//    (the kernel sums to one exactly; Wang, Fan & Luo 2008, JCP 227, eq. for the total force);
+//  - the slip residual mean |U_k - u(X_k)| / U falls with the number l of iterations and is below 1 % at
+//    l = 5 (the bound; Suzuki & Inamuro 2011, Comput. Fluids 49, report l = 5 as enough for
+//    no-slip), measured after 60 steps of an impulsively started stream;
+//  - the same holds for BGK and Smagorinsky, D3Q19 and D3Q27, Guo and direct (eq. 5 of the paper) forcing.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <tuple>
+
+#include "palabos-ibm/fluid/Fluid.h"
+#include "palabos-ibm/ibm/ImmersedBoundary.h"
+#include "palabos-ibm/rigid/RigidBody.h"
+
+namespace pibm {
+namespace {
+
+constexpr double U = 0.04;
+
+struct PlateRun {
+    double slip = 0.0;
+    Vec3 euler{}, lagrange{};
+    double drag = 0.0;
+};
+
+PlateRun runPlate(LatticeKind lattice, bool les, ForcingScheme scheme, int iterations, int steps) {
+    FluidModel model;
+    model.lattice = lattice;
+    model.collision = les ? Collision::Smagorinsky : Collision::BGK;
+    model.omega = 1.0 / 0.6;
+    model.forced = scheme == ForcingScheme::Guo;
+    auto fluid = makeFluid(model, 32, 24, 24);
+    fluid->setBoundaries(DomainBoundaries{});  // periodic
+    fluid->initialize(1.0, {U, 0.0, 0.0});
+    IbmParameters p;
+    p.iterations = iterations;
+    p.scheme = scheme;
+    auto ib = makeImmersedBoundary(*fluid, p);
+    const std::vector<RigidBody> bodies{
+        RigidBody("plate", plateSurface({0.0, 8.0, 0.0}, {0.0, 0.0, 8.0}, 1.0), {10.3, 11.7, 12.2}, {})};
+    const std::vector<Marker> markers = markersAt(bodies, 0.0);
+    ib->setMarkers(markers);
+    for (int s = 0; s < steps; ++s) {
+        fluid->collideAndStream();
+        ib->applyForcing();
+    }
+    PlateRun run;
+    run.slip = ib->measureSlip(U);
+    run.euler = ib->field().totalEulerianForce();
+    run.lagrange = ib->field().totalLagrangianForce();
+    run.drag = bodyLoads(bodies, markers, ib->field().gatherForces(), 0.0)[0].force[0];
+    return run;
+}
+
+TEST(Forcing, EulerianForceEqualsLagrangianForce) {
+    const PlateRun run = runPlate(LatticeKind::D3Q19, false, ForcingScheme::Guo, 5, 10);
+    const double scale = std::abs(run.lagrange[0]);
+    ASSERT_GT(scale, 0.0);
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(run.euler[c], run.lagrange[c], 1e-12 * scale);
+    EXPECT_GT(run.drag, 0.0);  // the stream pushes the plate downstream
+}
+
+TEST(Forcing, SlipFallsWithIterations) {
+    double previous = 1e9;
+    for (int l : {0, 1, 2, 3, 5}) {
+        const double slip = runPlate(LatticeKind::D3Q19, false, ForcingScheme::Guo, l, 60).slip;
+        if (plb::global::mpi().isMainProcessor()) std::printf("[ slip ] l = %d: %.3e U\n", l, slip);
+        EXPECT_LT(slip, previous) << "l = " << l;
+        previous = slip;
+        if (l == 5) EXPECT_LT(slip, 0.01);
+    }
+}
+
+class ForcingVariants : public ::testing::TestWithParam<std::tuple<LatticeKind, bool, ForcingScheme>> {};
+
+TEST_P(ForcingVariants, NoSlipAndConservation) {
+    const auto [lattice, les, scheme] = GetParam();
+    const PlateRun run = runPlate(lattice, les, scheme, 5, 60);
+    if (plb::global::mpi().isMainProcessor())
+        std::printf("[ slip ] %s%s %s: %.3e U, drag %.6e\n", toString(lattice).c_str(), les ? " LES" : "",
+                    toString(scheme).c_str(), run.slip, run.drag);
+    EXPECT_LT(run.slip, 0.01);
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(run.euler[c], run.lagrange[c], 1e-12 * std::abs(run.lagrange[0]));
+}
+
+INSTANTIATE_TEST_SUITE_P(Models, ForcingVariants,
+                         ::testing::Combine(::testing::Values(LatticeKind::D3Q19, LatticeKind::D3Q27),
+                                            ::testing::Bool(),
+                                            ::testing::Values(ForcingScheme::Guo, ForcingScheme::Direct)));
+
+TEST(Forcing, GuoNeedsAForcedFluid) {
+    FluidModel model;
+    auto fluid = makeFluid(model, 16, 16, 16);
+    IbmParameters p;
+    EXPECT_THROW(makeImmersedBoundary(*fluid, p), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace pibm

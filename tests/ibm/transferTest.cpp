@@ -1,0 +1,109 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// Spreading and interpolation on the block decomposition (1 and 2 ranks), without a fluid:
+//  - adjointness: <S g, u>_Euler = sum_x G(x).u(x) equals <g, I u>_Lagrange = sum_k g_k.(I u)(X_k) dV_k,
+//    since both are sum_k sum_x g_k.u(x) delta(x - X_k) dV_k (dx = 1); to round-off (1e-12 relative);
+//  - the total spread force sum_x G(x) equals sum_k g_k dV_k, because the kernel sums to one;
+//  - every marker is owned by exactly one block, including markers whose support wraps periodically
+//    or straddles the rank boundary.
+#include <gtest/gtest.h>
+#include <mpi.h>
+
+#include <cmath>
+
+#include "palabos-ibm/fluid/Palabos.h"
+#include "palabos-ibm/ibm/MarkerField.h"
+
+namespace pibm {
+namespace {
+
+double pseudoRandom(double x, double y, double z, int c) {
+    return std::sin(12.9898 * x + 78.233 * y + 37.719 * z + 4.1 * c) * 0.5 + 0.25 * std::cos(3.1 * x - z);
+}
+
+std::vector<Marker> scatteredMarkers(long count, const plb::Box3D& d) {
+    std::vector<Marker> markers;
+    for (long k = 0; k < count; ++k) {
+        Marker m;
+        // Near the periodic faces too: x and z wrap; y stays 2 nodes inside (y is not periodic below).
+        m.position = {std::fmod(7.31 * k, static_cast<double>(d.getNx())) - 0.4,
+                      4.0 + std::fmod(3.77 * k, static_cast<double>(d.getNy() - 8)),
+                      std::fmod(5.13 * k + 0.3, static_cast<double>(d.getNz()))};
+        m.force = {pseudoRandom(k, 1, 2, 0), pseudoRandom(k, 1, 2, 1), pseudoRandom(k, 1, 2, 2)};
+        m.weight = 0.5 + 0.5 * std::abs(std::sin(1.0 * k));
+        m.id = k;
+        markers.push_back(m);
+    }
+    return markers;
+}
+
+class Transfer : public ::testing::TestWithParam<KernelKind> {};
+
+TEST_P(Transfer, AdjointAndConservative) {
+    plb::MultiScalarField3D<double> templateBlock(40, 24, 20);
+    templateBlock.periodicity().toggle(0, true);
+    templateBlock.periodicity().toggle(2, true);
+    MarkerField field(templateBlock, DeltaKernel(GetParam()));
+    const plb::Box3D d = templateBlock.getBoundingBox();
+    const std::vector<Marker> markers = scatteredMarkers(300, d);
+    field.setMarkers(markers);
+    EXPECT_EQ(field.ownedCount(), 300);
+    EXPECT_GE(field.heldCount(), 300);
+
+    // u on every stored node (envelopes included), periodic in x and z.
+    auto& velocity = field.velocity();
+    const auto& management = velocity.getMultiBlockManagement();
+    for (plb::plint id : management.getLocalInfo().getBlocks()) {
+        auto& block = velocity.getComponent(id);
+        const plb::Dot3D o = block.getLocation();
+        for (plb::plint x = 0; x < block.getNx(); ++x)
+            for (plb::plint y = 0; y < block.getNy(); ++y)
+                for (plb::plint z = 0; z < block.getNz(); ++z) {
+                    const double ax = static_cast<double>(((x + o.x) % d.getNx() + d.getNx()) % d.getNx());
+                    const double az = static_cast<double>(((z + o.z) % d.getNz() + d.getNz()) % d.getNz());
+                    const double ay = static_cast<double>(y + o.y);
+                    for (int c = 0; c < 3; ++c) block.get(x, y, z)[c] = pseudoRandom(ax, ay, az, c);
+                }
+    }
+    field.spread();
+    field.interpolate(0.0, ForceUpdate::None);
+
+    double euler = 0.0;
+    for (plb::plint id : management.getLocalInfo().getBlocks()) {
+        const plb::Box3D bulk = management.getBulk(id);
+        const auto& u = velocity.getComponent(id);
+        const auto& g = field.force().getComponent(id);
+        const plb::Dot3D o = u.getLocation();
+        for (plb::plint x = bulk.x0; x <= bulk.x1; ++x)
+            for (plb::plint y = bulk.y0; y <= bulk.y1; ++y)
+                for (plb::plint z = bulk.z0; z <= bulk.z1; ++z)
+                    for (int c = 0; c < 3; ++c)
+                        euler += u.get(x - o.x, y - o.y, z - o.z)[c] * g.get(x - o.x, y - o.y, z - o.z)[c];
+    }
+    MPI_Allreduce(MPI_IN_PLACE, &euler, 1, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+    const std::vector<Vec3> iu = field.gatherVelocities();
+    double lagrange = 0.0, scale = 0.0;
+    for (std::size_t k = 0; k < markers.size(); ++k)
+        for (int c = 0; c < 3; ++c) {
+            lagrange += markers[k].force[c] * iu[k][c] * markers[k].weight;
+            scale += std::abs(markers[k].force[c] * iu[k][c] * markers[k].weight);
+        }
+    EXPECT_NEAR(euler, lagrange, 1e-12 * scale);
+
+    const Vec3 fe = field.totalEulerianForce(), fl = field.totalLagrangianForce();
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(fe[c], fl[c], 1e-12 * 300);
+}
+
+INSTANTIATE_TEST_SUITE_P(Kernels, Transfer,
+                         ::testing::Values(KernelKind::Peskin4, KernelKind::Cosine4, KernelKind::Roma3,
+                                           KernelKind::Hat2));
+
+TEST(Transfer, RefusesSupportAcrossAWall) {
+    plb::MultiScalarField3D<double> templateBlock(20, 20, 20);
+    MarkerField field(templateBlock, DeltaKernel(KernelKind::Peskin4));
+    Marker m;
+    m.position = {0.5, 10.0, 10.0};
+    EXPECT_THROW(field.setMarkers({m}), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace pibm
