@@ -58,14 +58,19 @@ pibm_install_deps() {
   echo "palabos-ibm: packages installed."
 }
 
-# Configure (Release) and build in build/, with all cores.
+# pibm_build <root> [--target <t>] [-- <cmake configure options>]: configure Release in build/ and build
+# (the target, or everything) with all cores.
 pibm_build() {
   local root=$1; shift
+  local target=()
+  if [ "${1:-}" = "--target" ]; then target=(--target "$2"); shift 2; fi
+  [ "${1:-}" = "--" ] && shift
   local jobs; jobs=$(nproc)
-  cmake -S "$root" -B "$root/build" -DCMAKE_BUILD_TYPE=Release "$@" >"$root/build-configure.log" 2>&1 || {
-    cat "$root/build-configure.log" >&2; echo "error: cmake configure failed" >&2; return 1; }
-  rm -f "$root/build-configure.log"
-  cmake --build "$root/build" -j "$jobs"
+  mkdir -p "$root/build"
+  cmake -S "$root" -B "$root/build" -DCMAKE_BUILD_TYPE=Release "$@" >"$root/build/configure.log" 2>&1 || {
+    cat "$root/build/configure.log" >&2; echo "error: cmake configure failed (log: build/configure.log)" >&2; return 1; }
+  echo "palabos-ibm: building ${target[1]:-everything} in build/ (Release, $jobs jobs)"
+  cmake --build "$root/build" -j "$jobs" "${target[@]}"
 }
 
 if [ "${BASH_SOURCE[0]}" = "$0" ]; then

@@ -35,10 +35,14 @@ else
 fi
 
 pibm_install_deps
-pibm_build "$root" -DPIBM_BUILD_TESTS=OFF -DPIBM_BUILD_BENCHMARKS=OFF
+pibm_build "$root" --target "$name" -- -DPIBM_BUILD_TESTS=OFF -DPIBM_BUILD_BENCHMARKS=OFF
 
 np=${NP:-$(nproc)}
 mpiflags=()
+# Progress lines rewrite themselves in place only on a terminal; mpirun gives rank 0 a pseudo-terminal
+# even when our output goes to a file, so say it here.
+if [ -t 1 ]; then export PIBM_PLAIN_PROGRESS=0; else export PIBM_PLAIN_PROGRESS=1; fi
+mpiflags=(-x PIBM_PLAIN_PROGRESS)
 [ "$(id -u)" -eq 0 ] && mpiflags+=(--allow-run-as-root)
 [ "$np" -gt "$(nproc)" ] && mpiflags+=(--oversubscribe)
 

@@ -7,7 +7,7 @@ root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 source "$root/scripts/deps.sh"
 pibm_install_deps
 start=$(date +%s)
-pibm_build "$root" -DPIBM_BUILD_TESTS=ON
+pibm_build "$root" -- -DPIBM_BUILD_TESTS=ON -DPIBM_BUILD_BENCHMARKS=ON
 built=$(date +%s)
 cd "$root/build"
 set +e

@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 #include "palabos-ibm/io/RunLog.h"
 
+#include <cstdlib>
+#include <string>
+
 #include <unistd.h>
 
 #include <cstdio>
@@ -11,7 +14,18 @@
 
 namespace pibm {
 
-RunLog::RunLog() : RunLog(std::cout, ::isatty(::fileno(stdout)) == 1) {}
+namespace {
+// Under mpirun, rank 0's stdout is a pseudo-terminal even when the user's output goes to a file, so
+// isatty() alone would rewrite progress lines in place into that file. scripts/run.sh exports
+// PIBM_PLAIN_PROGRESS=1 when its own stdout is not a terminal.
+bool consoleIsInteractive() {
+    const char* plain = std::getenv("PIBM_PLAIN_PROGRESS");
+    if (plain != nullptr && std::string(plain) != "0") return false;
+    return ::isatty(::fileno(stdout)) == 1;
+}
+}  // namespace
+
+RunLog::RunLog() : RunLog(std::cout, consoleIsInteractive()) {}
 
 RunLog::RunLog(std::ostream& console, bool consoleIsTerminal)
     : console_(&console), consoleIsTerminal_(consoleIsTerminal), mainRank_(pibm::isMainRank()) {}
