@@ -1,0 +1,234 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// flowPastObstacle: uniform flow past an immersed-boundary obstacle (multi-direct forcing), a cylinder
+// across a thin periodic span (quasi-2D) or a sphere. Lengths in D, times in D/U. Inflow at x = 0
+// (velocity U), outflow at x = L, lateral faces far-field (velocity U) or periodic. Writes forces.csv
+// (C_D, C_L, slip per sample) and summary.json: drag_coefficient, lift_coefficient (means over the
+// settled part), strouhal (null without shedding), wake_length (D, from the centre line at the end),
+// slip_residual, blockage, and the stage costs.
+//
+//   flowPastObstacle [scene.xml] [section.key=value ...] [--dry-run]
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <memory>
+#include <string>
+
+#include "palabos-ibm/core/CommandLine.h"
+#include "palabos-ibm/core/RunContext.h"
+#include "palabos-ibm/fluid/Fluid.h"
+#include "palabos-ibm/fluid/SceneFluid.h"
+#include "palabos-ibm/ibm/ImmersedBoundary.h"
+#include "palabos-ibm/ibm/SceneIbm.h"
+#include "palabos-ibm/io/CsvSeries.h"
+#include "palabos-ibm/rigid/RigidBody.h"
+#include "palabos-ibm/scene/Scene.h"
+#include "palabos-ibm/scene/SceneSchema.h"
+#include "palabos-ibm/units/SceneUnits.h"
+
+namespace {
+
+using namespace pibm;
+constexpr double pi = 3.14159265358979323846;
+
+SceneSchema flowPastObstacleSchema() {
+    SceneSchema schema;
+    declareUnits(schema, "10", "cells per obstacle diameter D");
+    declareFluid(schema);
+    declareIbm(schema);
+    schema.choice("obstacle.shape", {"cylinder", "sphere"}).byDefault("cylinder");
+    schema.real("domain.upstream").greaterThan(1).byDefault("8").describe("inflow to obstacle centre, in D");
+    schema.real("domain.downstream").greaterThan(1).byDefault("16").describe("obstacle centre to outflow, in D");
+    schema.real("domain.width").greaterThan(2).byDefault("20").describe(
+        "lateral size in D (blockage D/width; 20: 5 %)");
+    schema.integer("domain.span").atLeast(1).byDefault("4").describe("cylinder span in cells (periodic)");
+    schema.choice("domain.lateral", {"velocity", "periodic"}).byDefault("velocity");
+    schema.real("flow.perturbation").atLeast(0).byDefault("0").describe(
+        "initial transverse velocity behind the obstacle, in U (triggers shedding)");
+    schema.real("numerics.endTime").greaterThan(0).required().describe("in D/U");
+    schema.real("numerics.settledFrom").atLeast(0).byDefault("0.5").describe(
+        "means over t > settledFrom x endTime");
+    schema.string("output.dir").byDefault("results/flowPastObstacle");
+    schema.real("output.diagnosticsEvery").greaterThan(0).byDefault("0.05").describe("D/U between samples");
+    return schema;
+}
+
+long stepsFor(double time, const UnitConverter& units) {
+    return std::max(1L, std::lround(time / units.dt()));
+}
+
+// Strouhal number from the upward zero crossings of C_L - mean over the settled samples; 0 if fewer
+// than three crossings or an amplitude below 1e-3 (no shedding).
+double strouhal(const std::vector<double>& t, const std::vector<double>& cl) {
+    if (cl.size() < 4) return 0.0;
+    double mean = 0.0, lo = cl[0], hi = cl[0];
+    for (double v : cl) {
+        mean += v;
+        lo = std::min(lo, v);
+        hi = std::max(hi, v);
+    }
+    mean /= static_cast<double>(cl.size());
+    if (hi - lo < 1e-3) return 0.0;
+    std::vector<double> crossings;
+    for (std::size_t i = 1; i < cl.size(); ++i) {
+        const double a = cl[i - 1] - mean, b = cl[i] - mean;
+        if (a < 0.0 && b >= 0.0) crossings.push_back(t[i - 1] + (t[i] - t[i - 1]) * (-a) / (b - a));
+    }
+    if (crossings.size() < 3) return 0.0;
+    return static_cast<double>(crossings.size() - 1) / (crossings.back() - crossings.front());
+}
+
+int run(int argc, char** argv) {
+    bool dryRun = false;
+    std::vector<const char*> args;
+    for (int i = 0; i < argc; ++i) {
+        if (std::strcmp(argv[i], "--dry-run") == 0)
+            dryRun = true;
+        else
+            args.push_back(argv[i]);
+    }
+    const CommandLine commandLine =
+        parseCommandLine(static_cast<int>(args.size()), args.data(), "flowPastObstacle.xml");
+    if (commandLine.helpRequested) {
+        RunLog().info(usage("flowPastObstacle") + "  --dry-run: validate and show the assembled stages only\n");
+        return 0;
+    }
+    const SceneSchema schema = flowPastObstacleSchema();
+    RunContext context("flowPastObstacle", Scene::load(commandLine.sceneFile, commandLine.overrides, schema));
+    const Scene& scene = context.scene();
+
+    // Everything is read and checked before the first write.
+    const UnitConverter units = unitsFromScene(scene);
+    const bool les = scene.boolean("fluid.les");
+    const std::vector<std::string> warnings = validateUnits(scene, units, les);
+    const IbmParameters ibmParameters = ibmParametersFromScene(scene);
+    const double spacing = scene.real("ibm.spacing");
+    const double n = units.cellsPerLength();
+    const bool cylinder = scene.string("obstacle.shape") == "cylinder";
+    const double upstream = scene.real("domain.upstream"), downstream = scene.real("domain.downstream");
+    const double width = scene.real("domain.width");
+    const plb::plint nx = std::lround((upstream + downstream) * n), ny = std::lround(width * n);
+    const plb::plint nz = cylinder ? scene.integer("domain.span") : ny;
+    const double margin = ibmParameters.kernel.halfWidth() + 2.0;  // support off the inflow node layer
+    if (upstream * n - 0.5 * n < margin)
+        throw scene.error("domain.upstream", "puts the obstacle's kernel support on the inflow", "a larger value");
+    const double blockage = cylinder ? 1.0 / width : pi / 4.0 / (width * width);
+    const Vec3 center{upstream * n, 0.5 * static_cast<double>(ny - 1), 0.5 * static_cast<double>(nz - 1)};
+    FluidModel model = fluidModelFromScene(scene, units, ibmParameters.scheme == ForcingScheme::Guo);
+    const long lastStep = stepsFor(scene.real("numerics.endTime"), units);
+    const long settledStep = std::lround(scene.real("numerics.settledFrom") * static_cast<double>(lastStep));
+    const long diagnosticsEvery = stepsFor(scene.real("output.diagnosticsEvery"), units);
+    const double uLattice = units.latticeVelocity();
+
+    if (!dryRun) context.openOutput();
+    for (const std::string& w : warnings) context.log().warn(w);
+    if (blockage > 0.05 + 1e-12)
+        context.log().warn("blockage " + std::to_string(100.0 * blockage) + " % (> 5 %) raises the drag");
+    context.recordUnits(units);
+
+    std::unique_ptr<Fluid> fluid = makeFluid(model, nx, ny, nz);
+    DomainBoundaries boundaries;
+    boundaries[Face::XMin] = FaceCondition::Velocity;
+    boundaries[Face::XMax] = FaceCondition::Outflow;
+    const FaceCondition lateral = parseFaceCondition(scene.string("domain.lateral"));
+    for (Face f : {Face::YMin, Face::YMax, Face::ZMin, Face::ZMax}) boundaries[f] = lateral;
+    if (cylinder) boundaries[Face::ZMin] = boundaries[Face::ZMax] = FaceCondition::Periodic;
+    boundaries.inflowVelocity = {uLattice, 0.0, 0.0};
+    fluid->setBoundaries(boundaries);
+    const double kick = scene.real("flow.perturbation") * uLattice;
+    fluid->initialize([&](plb::plint x, plb::plint y, plb::plint, double& rho, Vec3& u) {
+        rho = 1.0;
+        u = {uLattice, 0.0, 0.0};
+        const double dx = (static_cast<double>(x) - center[0]) / n, dy = (static_cast<double>(y) - center[1]) / n;
+        if (dx > 0.5 && dx < 4.0 && std::abs(dy) < 1.0) u[1] = kick;
+    });
+
+    const double radius = 0.5 * n;
+    std::vector<RigidBody> bodies;
+    bodies.emplace_back(cylinder ? "cylinder" : "sphere",
+                        cylinder ? cylinderSurface(radius, static_cast<double>(nz), spacing)
+                                 : sphereSurface(radius, spacing),
+                        center, PrescribedMotion{});
+    std::unique_ptr<ImmersedBoundary> ib = makeImmersedBoundary(*fluid, ibmParameters);
+    const std::vector<Marker> markers = markersAt(bodies, 0.0);
+    ib->setMarkers(markers);
+    const double area = cylinder ? n * static_cast<double>(nz) : pi * radius * radius;
+    const double dynamicLoad = 0.5 * uLattice * uLattice * area;
+
+    context.summary()["domain_cells"] = Json(fluid->cellCount());
+    context.summary()["markers"] = Json(static_cast<long>(markers.size()));
+    context.summary()["blockage"] = blockage;
+    context.summary()["ibm"] = Json(ibmParameters.describe());
+
+    StagePipeline& pipeline = context.pipeline();
+    pipeline.add("collide-and-stream", model.describe(), [&](long) { fluid->collideAndStream(); });
+    pipeline.add("ibm-forcing", ibmParameters.describe() + ", " + std::to_string(markers.size()) + " markers",
+                 [&](long) { ib->applyForcing(); });
+    std::unique_ptr<CsvSeries> series;
+    if (!dryRun)
+        series = std::make_unique<CsvSeries>(context.outputPath("forces.csv"),
+                                             std::vector<std::string>{"t", "C_D", "C_L", "slip"});
+    std::vector<double> settledT, settledCd, settledCl, settledSlip;
+    pipeline.add(
+        "diagnostics", "C_D, C_L, slip -> forces.csv",
+        [&](long step) {
+            const BodyLoad load = bodyLoads(bodies, markers, ib->field().gatherForces(), 0.0)[0];
+            const double slip = ib->measureSlip(uLattice);
+            const double cd = load.force[0] / dynamicLoad, cl = load.force[1] / dynamicLoad;
+            if (!std::isfinite(cd)) throw std::runtime_error("the flow diverged at step " + std::to_string(step));
+            const double t = static_cast<double>(step) * units.dt();
+            if (series) series->append({t, cd, cl, slip});
+            if (step >= settledStep) {
+                settledT.push_back(t);
+                settledCd.push_back(cd);
+                settledCl.push_back(cl);
+                settledSlip.push_back(slip);
+            }
+        },
+        diagnosticsEvery);
+    if (dryRun) {
+        context.log().info(pipeline.listing());
+        return 0;
+    }
+
+    context.runLoop(1, lastStep, units.dt(), static_cast<double>(fluid->cellCount()));
+
+    auto mean = [](const std::vector<double>& v) {
+        double s = 0.0;
+        for (double x : v) s += x;
+        return v.empty() ? 0.0 : s / static_cast<double>(v.size());
+    };
+    context.summary()["drag_coefficient"] = mean(settledCd);
+    context.summary()["lift_coefficient"] = mean(settledCl);
+    const double st = strouhal(settledT, settledCl);
+    context.summary()["strouhal"] = st > 0.0 ? Json(st) : Json();
+    context.summary()["slip_residual"] = ib->measureSlip(uLattice);
+    context.summary()["slip_residual_mean"] = mean(settledSlip);
+    // Wake length: behind the obstacle, along the centre line, to where u_x turns positive.
+    const auto zc = static_cast<plb::plint>(nz / 2), yc = static_cast<plb::plint>(ny / 2);
+    const plb::Box3D line(0, nx - 1, yc, yc, zc, zc);
+    const std::vector<Vec3> u = fluid->velocities(line);
+    const auto rear = static_cast<plb::plint>(std::ceil(center[0] + radius));
+    double wake = 0.0;
+    if (st == 0.0) {
+        // The first reversed node within one D behind the surface, then the first turn back to u_x >= 0.
+        plb::plint x = rear;
+        while (x < std::min(nx - 1, rear + static_cast<plb::plint>(n)) && u[static_cast<std::size_t>(x)][0] >= 0.0)
+            ++x;
+        for (; x + 1 < nx && u[static_cast<std::size_t>(x)][0] < 0.0; ++x) {
+            const double a = u[static_cast<std::size_t>(x)][0], b = u[static_cast<std::size_t>(x + 1)][0];
+            if (b >= 0.0) {
+                wake = (static_cast<double>(x) + (-a) / (b - a) - (center[0] + radius)) / n;
+                break;
+            }
+        }
+    }
+    context.summary()["wake_length"] = st > 0.0 ? Json() : Json(wake);
+    context.finish();
+    return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    return pibm::runShowCase(argc, argv, run);
+}

@@ -1,0 +1,39 @@
+<?xml version="1.0" ?>
+<!-- flowPastObstacle: uniform flow past an immersed-boundary obstacle (multi-direct forcing). Lengths in
+     the obstacle diameter D, times in D/U. Override any element: flowPastObstacle scene.xml flow.Re=100 -->
+<scene showCase="flowPastObstacle">
+    <flow>
+        <Re>20</Re>                     <!-- U D / nu -->
+        <perturbation>0</perturbation>  <!-- initial transverse velocity in the near wake, in U -->
+    </flow>
+    <fluid>
+        <lattice>D3Q19</lattice>
+        <les>false</les>
+    </fluid>
+    <obstacle>
+        <shape>cylinder</shape>         <!-- cylinder (across a periodic span) | sphere -->
+    </obstacle>
+    <domain>
+        <upstream>8</upstream>          <!-- D -->
+        <downstream>16</downstream>     <!-- D -->
+        <width>20</width>               <!-- D: blockage 5 % -->
+        <span>4</span>                  <!-- cylinder span, cells -->
+        <lateral>velocity</lateral>     <!-- velocity (far field U) | periodic -->
+    </domain>
+    <ibm>
+        <iterations>5</iterations>
+        <kernel>peskin4</kernel>        <!-- peskin4 | cosine4 | roma3 | hat2 -->
+        <forcing>guo</forcing>          <!-- guo | direct (eq. 5 of the paper) -->
+        <spacing>1</spacing>            <!-- marker spacing, lattice spacings -->
+    </ibm>
+    <numerics>
+        <resolution>10</resolution>     <!-- cells per D -->
+        <latticeVelocity>0.05</latticeVelocity>
+        <endTime>40</endTime>           <!-- D/U -->
+        <settledFrom>0.5</settledFrom>  <!-- means over the last half -->
+    </numerics>
+    <output>
+        <dir>results/flowPastObstacle</dir>
+        <diagnosticsEvery>0.05</diagnosticsEvery>
+    </output>
+</scene>
