@@ -48,4 +48,19 @@ std::string DomainBoundaries::inconsistency() const {
     return {};
 }
 
+std::vector<std::string> DomainBoundaries::warnings(int mpiRanks) const {
+    std::vector<std::string> result;
+    bool freeSlip = false, open = false;
+    for (FaceCondition c : faces) {
+        freeSlip = freeSlip || c == FaceCondition::FreeSlip;
+        open = open || c == FaceCondition::Velocity || c == FaceCondition::Outflow;
+    }
+    if (freeSlip && open && mpiRanks > 1) {
+        result.push_back("free-slip faces next to velocity/outflow faces give results that depend on the number of "
+                         "MPI ranks (about 1e-4 relative; DEVELOPERS.md, quirk 4): use noSlip or velocity lateral "
+                         "faces for rank-independent results");
+    }
+    return result;
+}
+
 }  // namespace pibm

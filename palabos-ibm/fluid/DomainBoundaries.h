@@ -4,6 +4,7 @@
 
 #include <array>
 #include <string>
+#include <vector>
 
 namespace pibm {
 
@@ -32,6 +33,9 @@ struct DomainBoundaries {
     FaceCondition& operator[](Face face) { return faces[static_cast<int>(face)]; }
     // A face pair is periodic only if both faces say so; returns a message when only one does.
     std::string inconsistency() const;
+    // Known limitations of a combination, for the run's log: free-slip faces next to velocity or outflow
+    // faces give rank-dependent results in this version (DEVELOPERS.md, quirk 4).
+    std::vector<std::string> warnings(int mpiRanks) const;
 };
 
 }  // namespace pibm

@@ -6,6 +6,8 @@
 //
 //   obstacleChannel [scene.xml] [section.key=value ...] [--dry-run]
 // --dry-run validates the scene and prints the units report and the assembled stages, writing nothing.
+#include <mpi.h>
+
 #include <cmath>
 #include <cstring>
 #include <memory>
@@ -126,6 +128,9 @@ int run(int argc, char** argv) {
     }
     boundaries.inflowVelocity = {units.latticeVelocity(), 0.0, 0.0};
     fluid->setBoundaries(boundaries);
+    int ranks = 1;
+    MPI_Comm_size(MPI_COMM_WORLD, &ranks);
+    for (const std::string& w : boundaries.warnings(ranks)) context.log().warn(w);
     const InsideTest inside = obstacleShape(shape, center, n);
     fluid->addSolid(inside);
     fluid->initialize(1.0, {units.latticeVelocity(), 0.0, 0.0});
