@@ -11,6 +11,8 @@ CommandLine parseCommandLine(int argc, const char* const* argv, const std::strin
         const std::string arg = argv[i];
         if (arg == "-h" || arg == "--help") {
             result.helpRequested = true;
+        } else if (arg == "--dry-run") {
+            result.dryRun = true;
         } else if (arg.find('=') != std::string::npos) {
             result.overrides.push_back(parseOverride(arg));
         } else if (result.sceneFile.empty()) {
@@ -27,11 +29,13 @@ CommandLine parseCommandLine(int argc, const char* const* argv, const std::strin
 
 std::string usage(const std::string& program) {
     return "usage: " + program +
-           " [scene.xml] [section.key=value ...]\n"
+           " [scene.xml] [section.key=value ...] [--dry-run]\n"
            "  Runs the scene (default: " +
            program +
            ".xml in the current directory). Any element of the scene\n"
-           "  can be overridden, e.g. flow.Re=100 numerics.resolution=20 output.dir=results/run1\n";
+           "  can be overridden, e.g. flow.Re=100 numerics.resolution=20 output.dir=results/run1\n"
+           "  --dry-run: validate the scene, print the units report and the assembled stages, write "
+           "nothing\n";
 }
 
 }  // namespace pibm

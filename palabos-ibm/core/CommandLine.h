@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
-// `<showCase> [scene.xml] [section.key=value ...]`: the scene file and the overrides.
+// `<showCase> [scene.xml] [section.key=value ...] [--dry-run]`: the scene file and the overrides.
 #pragma once
 
 #include <string>
@@ -13,6 +13,7 @@ struct CommandLine {
     std::string sceneFile;
     std::vector<Override> overrides;
     bool helpRequested = false;
+    bool dryRun = false;  // --dry-run: validate, print the units and the assembled stages, write nothing
 };
 
 // The first argument without '=' is the scene file (default: defaultScene); the others are

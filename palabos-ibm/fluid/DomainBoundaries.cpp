@@ -56,9 +56,10 @@ std::vector<std::string> DomainBoundaries::warnings(int mpiRanks) const {
         open = open || c == FaceCondition::Velocity || c == FaceCondition::Outflow;
     }
     if (freeSlip && open && mpiRanks > 1) {
-        result.push_back("free-slip faces next to velocity/outflow faces give results that depend on the number of "
-                         "MPI ranks (about 1e-4 relative; DEVELOPERS.md, quirk 4): use noSlip or velocity lateral "
-                         "faces for rank-independent results");
+        result.push_back(
+            "free-slip faces next to velocity/outflow faces give results that depend on the number of "
+            "MPI ranks (about 1e-4 relative; DEVELOPERS.md, quirk 4): use noSlip or velocity lateral "
+            "faces for rank-independent results");
     }
     return result;
 }

@@ -9,7 +9,6 @@
 #include <mpi.h>
 
 #include <cmath>
-#include <cstring>
 #include <memory>
 #include <string>
 
@@ -68,21 +67,12 @@ long stepsFor(double time, const UnitConverter& units) {
 }
 
 int run(int argc, char** argv) {
-    bool dryRun = false;
-    std::vector<const char*> args;
-    for (int i = 0; i < argc; ++i) {
-        if (std::strcmp(argv[i], "--dry-run") == 0)
-            dryRun = true;
-        else
-            args.push_back(argv[i]);
-    }
-    const CommandLine commandLine =
-        parseCommandLine(static_cast<int>(args.size()), args.data(), "obstacleChannel.xml");
+    const CommandLine commandLine = parseCommandLine(argc, argv, "obstacleChannel.xml");
     if (commandLine.helpRequested) {
-        RunLog().info(usage("obstacleChannel") +
-                      "  --dry-run: validate and show the assembled stages only\n");
+        RunLog().info(usage("obstacleChannel"));
         return 0;
     }
+    const bool dryRun = commandLine.dryRun;
     const SceneSchema schema = obstacleChannelSchema();
     RunContext context("obstacleChannel", Scene::load(commandLine.sceneFile, commandLine.overrides, schema));
     const Scene& scene = context.scene();

@@ -61,6 +61,10 @@ TEST(CommandLine, SplitsSceneAndOverrides) {
     EXPECT_EQ(parseCommandLine(2, none, "default.xml").sceneFile, "default.xml");
     const char* two[] = {"prog", "a.xml", "b.xml"};
     EXPECT_THROW(parseCommandLine(3, two, "d.xml"), SceneError);
+    const char* dry[] = {"prog", "--dry-run", "s.xml"};
+    const CommandLine d = parseCommandLine(3, dry, "default.xml");
+    EXPECT_TRUE(d.dryRun);
+    EXPECT_EQ(d.sceneFile, "s.xml");
     const char* bad[] = {"prog", "=3"};
     EXPECT_THROW(parseCommandLine(2, bad, "d.xml"), SceneError);
 }
