@@ -1,0 +1,222 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+#include "palabos-ibm/solid/SolidSolver.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+namespace pibm {
+
+SolidSolver::SolidSolver(LagrangianGrid grid, SolidParameters parameters, TimeIntegration integration)
+    : grid_(std::move(grid)),
+      parameters_(parameters),
+      integration_(integration),
+      model_(grid_, parameters_.elastic, parameters_.edges),
+      weight_(grid_.size()),
+      x_(grid_.reference()),
+      v_(Points::Zero(3, grid_.size())),
+      externalForce_(Points::Zero(3, grid_.size())),
+      dof_(static_cast<std::size_t>(3 * grid_.size()), -1),
+      linearSolver_(integration.linearSolver) {
+    if (!(parameters_.density >= 0.0)) throw std::invalid_argument("solid: the density must be >= 0");
+    if (integration_.theta < 0.5 || integration_.theta > 1.0)
+        throw std::invalid_argument("solid: theta must lie in [1/2, 1]");
+    if (integration_.scheme == TimeScheme::Explicit && parameters_.density == 0.0)
+        throw std::invalid_argument("solid: the explicit scheme needs a density > 0 (massless: implicit)");
+    for (int k = 0; k < grid_.size(); ++k) {
+        weight_[k] = grid_.pointWeight(k);
+        if (heldPoints()[static_cast<std::size_t>(k)]) continue;
+        for (int c = 0; c < 3; ++c) dof_[static_cast<std::size_t>(3 * k + c)] = unknowns_++;
+    }
+}
+
+void SolidSolver::setPositions(const Points& x) {
+    if (x.cols() != x_.cols()) throw std::invalid_argument("solid: setPositions with the wrong point count");
+    for (int k = 0; k < grid_.size(); ++k)
+        if (!heldPoints()[static_cast<std::size_t>(k)]) x_.col(k) = x.col(k);
+}
+
+void SolidSolver::setVelocities(const Points& v) {
+    if (v.cols() != v_.cols()) throw std::invalid_argument("solid: setVelocities with the wrong point count");
+    for (int k = 0; k < grid_.size(); ++k)
+        if (!heldPoints()[static_cast<std::size_t>(k)]) v_.col(k) = v.col(k);
+}
+
+void SolidSolver::setExternalForce(const Points& forcePerArea) {
+    if (forcePerArea.cols() != x_.cols())
+        throw std::invalid_argument("solid: setExternalForce with the wrong point count");
+    externalForce_ = forcePerArea;
+}
+
+void SolidSolver::clearExternalForce() {
+    externalForce_.setZero();
+}
+
+Points SolidSolver::elasticForce(const Points& x) const {
+    Points f = model_.nodalForce(x);
+    for (int k = 0; k < grid_.size(); ++k) f.col(k) /= weight_[k];
+    return f;
+}
+
+Points SolidSolver::totalNodalForce(const Points& x) const {
+    Points f = model_.nodalForce(x);
+    for (int k = 0; k < grid_.size(); ++k)
+        f.col(k) += weight_[k] * (parameters_.density * parameters_.gravity + externalForce_.col(k));
+    return f;
+}
+
+double SolidSolver::kineticEnergy() const {
+    double e = 0.0;
+    for (int k = 0; k < grid_.size(); ++k)
+        e += 0.5 * parameters_.density * weight_[k] * v_.col(k).squaredNorm();
+    return e;
+}
+
+double SolidSolver::gravitationalEnergy() const {
+    double e = 0.0;
+    for (int k = 0; k < grid_.size(); ++k)
+        e -= parameters_.density * weight_[k] * parameters_.gravity.dot(x_.col(k));
+    return e;
+}
+
+double SolidSolver::explicitTimeStepLimit() const {
+    const ElasticCoefficients& c = parameters_.elastic;
+    const double rho = parameters_.density, h = grid_.spacing();
+    double limit = std::numeric_limits<double>::infinity();
+    const double phi = std::max({c.stretch1, c.stretch2, c.shear});
+    if (phi > 0.0) limit = std::min(limit, h * std::sqrt(rho / (2.0 * phi)));
+    const double zeta = std::max({c.bend1, c.bend2, c.twist});
+    if (zeta > 0.0) limit = std::min(limit, h * h / (2.0 * std::sqrt(zeta / rho)));
+    return limit;
+}
+
+void SolidSolver::step(double dt) {
+    if (!(dt > 0.0)) throw std::invalid_argument("solid: the time step must be positive");
+    if (integration_.scheme == TimeScheme::Explicit)
+        stepExplicit(dt);
+    else
+        stepImplicit(dt);
+    time_ += dt;
+    checkFinite();
+}
+
+void SolidSolver::stepExplicit(double dt) {
+    const Points f = totalNodalForce(x_);
+    for (int k = 0; k < grid_.size(); ++k) {
+        if (heldPoints()[static_cast<std::size_t>(k)]) continue;
+        v_.col(k) += (dt / (parameters_.density * weight_[k])) * f.col(k);
+        x_.col(k) += dt * v_.col(k);
+    }
+}
+
+void SolidSolver::stepImplicit(double dt) {
+    // Unknown Y = X^{n+theta}:  M (Y - X^n - theta dt V^n) - theta^2 dt^2 F(Y) = 0,
+    // Jacobian M + theta^2 dt^2 H(Y). Massless: theta = 1, i.e. the equilibrium F(X^{n+1}) = 0.
+    const double theta = parameters_.density > 0.0 ? integration_.theta : 1.0;
+    const double c = theta * theta * dt * dt;
+    const int n = grid_.size();
+    Points y = x_ + (theta * dt) * v_;
+    for (int k = 0; k < n; ++k)
+        if (heldPoints()[static_cast<std::size_t>(k)]) y.col(k) = x_.col(k);
+    const Points inertialTarget = y;  // X^n + theta dt V^n
+
+    Eigen::VectorXd residual(unknowns_);
+    int iteration = 0;
+    double previousSize = 0.0;
+    bool refreshJacobian = false;
+    for (;; ++iteration) {
+        if (iteration == integration_.maxNewtonIterations)
+            throw std::runtime_error("solid: Newton did not converge in " + std::to_string(iteration) +
+                                     " iterations at t = " + std::to_string(time_));
+        const Points f = totalNodalForce(y);
+        for (int k = 0; k < n; ++k) {
+            const double m = parameters_.density * weight_[k];
+            for (int d = 0; d < 3; ++d) {
+                const int u = dof_[static_cast<std::size_t>(3 * k + d)];
+                if (u >= 0) residual[u] = m * (y(d, k) - inertialTarget(d, k)) - c * f(d, k);
+            }
+        }
+        // Lagged Jacobian (chord Newton): the factorisation is kept across iterations and steps
+        // while the iteration contracts by at least 4 per iteration; refreshed otherwise.
+        if (!factorized_ || c != factorizedScale_ || refreshJacobian) {
+            assembleJacobian(y, c);
+            linearSolver_.factorize(jacobian_);
+            factorized_ = true;
+            factorizedScale_ = c;
+            refreshJacobian = false;
+            ++factorizations_;
+        }
+        const Eigen::VectorXd delta = linearSolver_.solve(-residual);
+        for (int k = 0; k < n; ++k)
+            for (int d = 0; d < 3; ++d) {
+                const int u = dof_[static_cast<std::size_t>(3 * k + d)];
+                if (u >= 0) y(d, k) += delta[u];
+            }
+        if (!delta.allFinite()) throw std::runtime_error("solid: non-finite Newton update");
+        const double size = delta.lpNorm<Eigen::Infinity>();
+        if (size <= integration_.newtonTolerance * grid_.spacing()) break;
+        if (iteration > 0 && size > 0.25 * previousSize) refreshJacobian = true;
+        previousSize = size;
+    }
+    lastNewtonIterations_ = iteration + 1;
+    totalNewtonIterations_ += lastNewtonIterations_;
+
+    // X^{n+1} = X^n + (Y - X^n) / theta;  V^{n+1} = (V^theta - (1 - theta) V^n) / theta.
+    const Points vTheta = (y - x_) / (theta * dt);
+    v_ = (vTheta - (1.0 - theta) * v_) / theta;
+    x_ += (y - x_) / theta;
+    for (int k = 0; k < n; ++k)
+        if (heldPoints()[static_cast<std::size_t>(k)]) v_.col(k).setZero();
+}
+
+void SolidSolver::buildJacobianPattern() {
+    ElasticModel::Triplets pattern;
+    pattern.reserve(hessian_.size() + static_cast<std::size_t>(unknowns_));
+    for (const auto& t : hessian_) {
+        const int r = dof_[static_cast<std::size_t>(t.row())], q = dof_[static_cast<std::size_t>(t.col())];
+        if (r >= 0 && q >= 0) pattern.emplace_back(r, q, 1.0);
+    }
+    for (int u = 0; u < unknowns_; ++u) pattern.emplace_back(u, u, 1.0);
+    jacobian_.resize(unknowns_, unknowns_);
+    jacobian_.setFromTriplets(pattern.begin(), pattern.end());
+    jacobian_.makeCompressed();
+    const auto locate = [this](int r, int q) {
+        const int* rows = jacobian_.innerIndexPtr();
+        const int* first = rows + jacobian_.outerIndexPtr()[q];
+        const int* last = rows + jacobian_.outerIndexPtr()[q + 1];
+        return static_cast<int>(std::lower_bound(first, last, r) - rows);
+    };
+    hessianSlot_.assign(hessian_.size(), -1);
+    for (std::size_t e = 0; e < hessian_.size(); ++e) {
+        const int r = dof_[static_cast<std::size_t>(hessian_[e].row())];
+        const int q = dof_[static_cast<std::size_t>(hessian_[e].col())];
+        if (r >= 0 && q >= 0) hessianSlot_[e] = locate(r, q);
+    }
+    massSlot_.resize(static_cast<std::size_t>(unknowns_));
+    for (int u = 0; u < unknowns_; ++u) massSlot_[static_cast<std::size_t>(u)] = locate(u, u);
+}
+
+void SolidSolver::assembleJacobian(const Points& y, double c) {
+    hessian_.clear();
+    model_.addHessian(y, c, hessian_);
+    if (hessianSlot_.size() != hessian_.size()) buildJacobianPattern();
+    double* values = jacobian_.valuePtr();
+    std::fill(values, values + jacobian_.nonZeros(), 0.0);
+    for (std::size_t e = 0; e < hessian_.size(); ++e)
+        if (hessianSlot_[e] >= 0) values[hessianSlot_[e]] += hessian_[e].value();
+    for (int k = 0; k < grid_.size(); ++k)
+        for (int d = 0; d < 3; ++d) {
+            const int u = dof_[static_cast<std::size_t>(3 * k + d)];
+            if (u >= 0) values[massSlot_[static_cast<std::size_t>(u)]] += parameters_.density * weight_[k];
+        }
+}
+
+void SolidSolver::checkFinite() const {
+    if (!x_.allFinite() || !v_.allFinite())
+        throw std::runtime_error("solid: the state is no longer finite at t = " + std::to_string(time_));
+}
+
+}  // namespace pibm
