@@ -17,7 +17,8 @@ std::string toString(ForcingScheme scheme) {
 
 std::string IbmParameters::describe() const {
     return "MDF l = " + std::to_string(iterations) + ", " + toString(kernel.kind()) + " kernel, " +
-           (scheme == ForcingScheme::Guo ? "Guo forcing" : "direct forcing (eq. 5)");
+           (scheme == ForcingScheme::Guo ? "Guo forcing" : "direct forcing (eq. 5)") +
+           (warmStart ? "" : ", cold start");
 }
 
 ImmersedBoundary::ImmersedBoundary(const plb::MultiBlock3D& lattice, IbmParameters parameters)
@@ -27,16 +28,34 @@ ImmersedBoundary::ImmersedBoundary(const plb::MultiBlock3D& lattice, IbmParamete
 
 ImmersedBoundary::~ImmersedBoundary() = default;
 
+void ImmersedBoundary::setMarkers(std::vector<Marker> markers) {
+    const std::vector<Marker>& previous = field_.markers();
+    bool same = parameters_.warmStart && !markers.empty() && markers.size() == previous.size();
+    for (std::size_t k = 0; same && k < markers.size(); ++k) same = markers[k].id == previous[k].id;
+    if (same) {
+        const std::vector<Vec3> forces = field_.gatherForces();
+        for (std::size_t k = 0; k < markers.size(); ++k) markers[k].force = forces[k];
+    }
+    field_.setMarkers(std::move(markers));
+    spreadCurrent_ = false;
+}
+
 void ImmersedBoundary::applyForcing() {
     if (field_.markers().empty()) return;
     const double c = velocityGain();
     computeFluidVelocity();
-    field_.interpolate(c, ForceUpdate::Start);
+    if (parameters_.warmStart) {
+        if (!spreadCurrent_) field_.spread();  // G = S[g_prev] at the current positions
+        field_.interpolate(c, ForceUpdate::Correct);
+    } else {
+        field_.interpolate(c, ForceUpdate::Start);
+    }
     for (int l = 0; l < parameters_.iterations; ++l) {
         field_.spread();
         field_.interpolate(c, ForceUpdate::Correct);
     }
     field_.spread();
+    spreadCurrent_ = true;
     applyEulerianForce();
 }
 

@@ -5,7 +5,12 @@
 //
 // One step, after collide-and-stream (applyForcing):
 //   u'  = moments of the streamed populations, without this step's force
-//   g_0 = rho (U_k - I[u']) / c                                   (eq. 6 of the paper for c = 1)
+//   cold start (eq. 6 of the paper for c = 1):   g_0 = rho (U_k - I[u']) / c
+//   warm start (default):  g_0 = g_prev + rho (U_k - I[u' + c S[g_prev] / rho]) / c, g_prev: the last
+//            step's converged forces (carried over by setMarkers when the same markers move). In the LBM
+//            u' lacks the whole last force (u' ~ U - c G_prev / rho at a wall), so a cold start must
+//            rebuild the full force every step from zero; its slowest modes (edges) then keep ~1.7 % slip
+//            after l = 5 on the plate test. Both converge to the same g (the solution of I S g = e).
 //   l times:  G = S[g];  u = u' + c G / rho;  g += rho (U_k - I[u]) / c
 //   G = S[g] enters the populations:
 //     Guo    (default) G is the external force of the next Guo-forced collision. Palabos' velocity of
@@ -37,6 +42,7 @@ struct IbmParameters {
     DeltaKernel kernel{KernelKind::Peskin4};
     int iterations = 5;  // l, the multi-direct-forcing iterations
     ForcingScheme scheme = ForcingScheme::Guo;
+    bool warmStart = true;         // start from the last step's forces (false: eq. 6 of the paper)
     std::string describe() const;  // "MDF l = 5, peskin4 kernel, Guo forcing"
 };
 
@@ -51,8 +57,9 @@ public:
     MarkerField& field() { return field_; }
     const MarkerField& field() const { return field_; }
 
-    // Collective. The markers of every body, the same list on every rank; again whenever they move.
-    void setMarkers(std::vector<Marker> markers) { field_.setMarkers(std::move(markers)); }
+    // Collective. The markers of every body, the same list on every rank; again whenever they move. With
+    // a warm start, a list of the same markers (same ids, in the same order) takes over their forces.
+    void setMarkers(std::vector<Marker> markers);
     const std::vector<Marker>& markers() const { return field_.markers(); }
 
     // Collective: the forcing of one step, after collide-and-stream.
@@ -68,6 +75,7 @@ protected:
 private:
     IbmParameters parameters_;
     MarkerField field_;
+    bool spreadCurrent_ = false;  // the force field holds S[g] of the held forces at the current positions
 };
 
 // The immersed boundary on a Palabos fluid. Guo forcing needs a forced fluid (FluidModel.forced);

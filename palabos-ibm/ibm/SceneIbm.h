@@ -3,6 +3,7 @@
 //   ibm.iterations  multi-direct-forcing iterations l (default 5)
 //   ibm.kernel      peskin4 | cosine4 | roma3 | hat2
 //   ibm.forcing     guo (Guo-forced collision, default) | direct (eq. 5 of the paper)
+//   ibm.warmStart   start from the last step's forces (default true; false: eq. 6 of the paper)
 //   ibm.spacing     marker spacing in lattice spacings (default 1)
 #pragma once
 

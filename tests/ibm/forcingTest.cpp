@@ -3,14 +3,14 @@
 // periodic box.
 //  - the total Eulerian force sum_x G(x) equals the total Lagrangian force sum_k g_k dV_k to round-off
 //    (the kernel sums to one exactly; Wang, Fan & Luo 2008, JCP 227, eq. for the total force);
-//  - the slip residual mean |U_k - u(X_k)| / U falls with the number l of iterations, measured after 200
-//    steps of an impulsively started stream. The issue asks for < 1 % at l = 5 (Suzuki & Inamuro 2011,
-//    Comput. Fluids 49, report l = 5 as enough for no-slip); this implementation measures 1.66 % (Guo)
-//    and 2.29 % (direct), the mismatch concentrated at the plate's sharp edges, so the bounds below are
-//    the measured values with ~20 % margin: 2 % (Guo), 3 % (direct). NOT the issue's 1 %: open item.
-//    Guo + Smagorinsky measures 3.9 %: Palabos 1.5's GuoExternalForceSmagorinskyBGKdynamics builds its
-//    equilibrium from the unshifted momentum (smagorinskyDynamics.hh, collide), so the half-force velocity
-//    model of the forcing does not hold there; bound 5 %. Use the direct scheme with LES.
+//  - the slip residual mean |U_k - u(X_k)| / U (u including this step's force, after the last iteration)
+//    falls with the number l of iterations, measured after 200 steps of an impulsively started stream,
+//    and is below 1 % at l = 5: the issue's acceptance (Suzuki & Inamuro 2011, Comput. Fluids 49, report
+//    l = 5 as enough for no-slip). This holds with the warm start (ImmersedBoundary.h); the cold start of
+//    eq. (6) of the paper measures 1.66 % (Guo) at l = 5 and is only printed, not bounded.
+//    Guo + Smagorinsky: Palabos 1.5's GuoExternalForceSmagorinskyBGKdynamics builds its equilibrium from
+//    the unshifted momentum (smagorinskyDynamics.hh, collide), so the half-force velocity model of the
+//    forcing does not hold there (cold start 3.9 %); use the direct scheme with LES.
 //  - the same holds for BGK and Smagorinsky, D3Q19 and D3Q27, Guo and direct (eq. 5 of the paper) forcing.
 #include <gtest/gtest.h>
 
@@ -32,7 +32,8 @@ struct PlateRun {
     double drag = 0.0;
 };
 
-PlateRun runPlate(LatticeKind lattice, bool les, ForcingScheme scheme, int iterations, int steps) {
+PlateRun runPlate(LatticeKind lattice, bool les, ForcingScheme scheme, int iterations, int steps,
+                  bool warmStart = true) {
     FluidModel model;
     model.lattice = lattice;
     model.collision = les ? Collision::Smagorinsky : Collision::BGK;
@@ -44,6 +45,7 @@ PlateRun runPlate(LatticeKind lattice, bool les, ForcingScheme scheme, int itera
     IbmParameters p;
     p.iterations = iterations;
     p.scheme = scheme;
+    p.warmStart = warmStart;
     auto ib = makeImmersedBoundary(*fluid, p);
     const std::vector<RigidBody> bodies{
         RigidBody("plate", plateSurface({0.0, 8.0, 0.0}, {0.0, 0.0, 8.0}, 1.0), {10.3, 11.7, 12.2}, {})};
@@ -73,10 +75,20 @@ TEST(Forcing, SlipFallsWithIterations) {
     double previous = 1e9;
     for (int l : {0, 1, 2, 3, 5}) {
         const double slip = runPlate(LatticeKind::D3Q19, false, ForcingScheme::Guo, l, 200).slip;
-        if (plb::global::mpi().isMainProcessor()) std::printf("[ slip ] l = %d: %.3e U\n", l, slip);
+        if (plb::global::mpi().isMainProcessor()) std::printf("[ slip ] warm start, l = %d: %.3e U\n", l, slip);
         EXPECT_LT(slip, previous) << "l = " << l;
         previous = slip;
-        if (l == 5) EXPECT_LT(slip, 0.02);
+        if (l == 5) EXPECT_LT(slip, 0.01);  // the issue's acceptance: < 1 % at l = 5
+    }
+}
+
+TEST(Forcing, ColdStartSlipFallsWithIterations) {
+    double previous = 1e9;
+    for (int l : {0, 5}) {
+        const double slip = runPlate(LatticeKind::D3Q19, false, ForcingScheme::Guo, l, 200, false).slip;
+        if (plb::global::mpi().isMainProcessor()) std::printf("[ slip ] cold start, l = %d: %.3e U\n", l, slip);
+        EXPECT_LT(slip, previous) << "l = " << l;
+        previous = slip;
     }
 }
 
@@ -88,8 +100,7 @@ TEST_P(ForcingVariants, NoSlipAndConservation) {
     if (plb::global::mpi().isMainProcessor())
         std::printf("[ slip ] %s%s %s: %.3e U, drag %.6e\n", toString(lattice).c_str(), les ? " LES" : "",
                     toString(scheme).c_str(), run.slip, run.drag);
-    const double bound = scheme == ForcingScheme::Direct ? 0.03 : (les ? 0.05 : 0.02);
-    EXPECT_LT(run.slip, bound);
+    EXPECT_LT(run.slip, 0.01);  // the issue's acceptance at l = 5
     for (int c = 0; c < 3; ++c) EXPECT_NEAR(run.euler[c], run.lagrange[c], 1e-12 * std::abs(run.lagrange[0]));
 }
 
