@@ -14,6 +14,7 @@
 
 #include "palabos-ibm/fluid/DomainBoundaries.h"
 #include "palabos-ibm/fluid/FluidModel.h"
+#include "palabos-ibm/units/UnitConverter.h"
 
 namespace plb {
 template <typename T>
@@ -27,11 +28,12 @@ namespace pibm {
 
 using Vec3 = std::array<double, 3>;
 
-// Output fields, computed on demand (collective); lattice units.
+// Output fields, computed on demand (collective), in the units the FieldScales give (lattice units
+// by default): velocity, vorticity, and pressure c_s^2 (rho - 1) relative to the reference density.
 struct FluidFields {
     std::unique_ptr<plb::MultiTensorField3D<double, 3>> velocity;
     std::unique_ptr<plb::MultiTensorField3D<double, 3>> vorticity;
-    std::unique_ptr<plb::MultiScalarField3D<double>> density;
+    std::unique_ptr<plb::MultiScalarField3D<double>> pressure;
     FluidFields();
     FluidFields(FluidFields&&) noexcept;
     FluidFields& operator=(FluidFields&&) noexcept;
@@ -65,7 +67,7 @@ public:
     virtual void collideAndStream() = 0;
 
     // Diagnostics (collective: call on every rank).
-    virtual FluidFields computeFields() = 0;
+    virtual FluidFields computeFields(const FieldScales& scales = {}) = 0;
     virtual double averageEnergy() = 0;  // mean of |u|^2 / 2 over the domain
     virtual double averageDensity() = 0;
     // Velocities on a box, x fastest, on every rank.

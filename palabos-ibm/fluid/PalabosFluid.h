@@ -30,7 +30,7 @@ public:
     void initialize(const InitialState& state) override;
     void collideAndStream() override { lattice_.collideAndStream(); }
 
-    FluidFields computeFields() override;
+    FluidFields computeFields(const FieldScales& scales = {}) override;
     double averageEnergy() override;
     double averageDensity() override;
     std::vector<Vec3> velocities(const plb::Box3D& box) override;

@@ -5,6 +5,7 @@
 #include <mpi.h>
 
 #include <stdexcept>
+#include <type_traits>
 
 #include "palabos-ibm/fluid/PalabosFluid.h"
 #include "palabos-ibm/fluid/SpecularReflection.h"
@@ -218,16 +219,43 @@ void PalabosFluid<Descriptor>::initialize(const InitialState& state) {
     lattice_.initialize();
 }
 
+namespace detail {
+
+// value <- factor * (value + offset) on every node this rank holds (bulk and envelope).
+template <class MultiField, class Value>
+void rescale(MultiField& field, double factor, double offset, Value*) {
+    for (plb::plint blockId : field.getMultiBlockManagement().getLocalInfo().getBlocks()) {
+        auto& component = field.getComponent(blockId);
+        for (plb::plint x = 0; x < component.getNx(); ++x)
+            for (plb::plint y = 0; y < component.getNy(); ++y)
+                for (plb::plint z = 0; z < component.getNz(); ++z) {
+                    Value& v = component.get(x, y, z);
+                    if constexpr (std::is_same_v<Value, double>) {
+                        v = factor * (v + offset);
+                    } else {
+                        for (int c = 0; c < 3; ++c) v[c] = factor * (v[c] + offset);
+                    }
+                }
+    }
+}
+
+}  // namespace detail
+
 template <template <typename U> class Descriptor>
-FluidFields PalabosFluid<Descriptor>::computeFields() {
+FluidFields PalabosFluid<Descriptor>::computeFields(const FieldScales& scales) {
     FluidFields fields;
     const plb::Box3D d = lattice_.getBoundingBox();
     fields.velocity = std::make_unique<plb::MultiTensorField3D<double, 3>>(lattice_);
     fields.vorticity = std::make_unique<plb::MultiTensorField3D<double, 3>>(lattice_);
-    fields.density = std::make_unique<plb::MultiScalarField3D<double>>(lattice_);
+    fields.pressure = std::make_unique<plb::MultiScalarField3D<double>>(lattice_);
     plb::computeVelocity(lattice_, *fields.velocity, d);
-    plb::computeDensity(lattice_, *fields.density, d);
+    plb::computeDensity(lattice_, *fields.pressure, d);
     plb::computeVorticity(*fields.velocity, *fields.vorticity, d);
+    using Vector = plb::Array<double, 3>;
+    detail::rescale(*fields.velocity, scales.velocity, 0.0, static_cast<Vector*>(nullptr));
+    detail::rescale(*fields.vorticity, scales.vorticity, 0.0, static_cast<Vector*>(nullptr));
+    // p = c_s^2 (rho - 1), c_s^2 = 1/3, times the pressure scale.
+    detail::rescale(*fields.pressure, scales.pressure / 3.0, -1.0, static_cast<double*>(nullptr));
     return fields;
 }
 

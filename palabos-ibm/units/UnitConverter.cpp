@@ -40,6 +40,11 @@ double UnitConverter::forceDensityToLattice(double f) const {
     return f * dt() * dt() / (scales_.density * dx());
 }
 
+FieldScales UnitConverter::fieldScales() const {
+    const double speed = dx() / dt();
+    return {speed, 1.0 / dt(), scales_.density * speed * speed};
+}
+
 std::vector<std::pair<std::string, double>> UnitConverter::report() const {
     return {{"reynolds", reynolds()},
             {"length_m_or_L", scales_.length},

@@ -21,6 +21,14 @@ struct CharacteristicScales {
     bool physical = false;   // true when the scene gave SI units
 };
 
+// Factors from lattice units to the scene's units for output fields: u = velocity * u_LB,
+// vorticity = vorticity * w_LB, p = pressure * c_s^2 (rho_LB - 1).
+struct FieldScales {
+    double velocity = 1.0;
+    double vorticity = 1.0;
+    double pressure = 1.0;
+};
+
 class UnitConverter {
 public:
     UnitConverter(const CharacteristicScales& scales, double cellsPerLength, double latticeVelocity);
@@ -47,6 +55,9 @@ public:
     double froudeToLatticeGravity(double froude) const;
     // Force density [N/m^3] (or its non-dimensional rho_f U^2 / L counterpart) to lattice units, rho_LB = 1.
     double forceDensityToLattice(double f) const;
+
+    // Output fields in the scene's units (m/s, 1/s, Pa; or U, U/L, rho_f U^2).
+    FieldScales fieldScales() const;
 
     // The units report: (quantity, value) rows; also printed at start and written to summary.json.
     std::vector<std::pair<std::string, double>> report() const;

@@ -153,13 +153,13 @@ int run(int argc, char** argv) {
             fields = std::make_unique<FieldWriter>(context.outputDir(), "fields", units.dx(),
                                                    std::array<double, 3>{0.0, 0.0, 0.0});
         pipeline.add(
-            "fields-output", "HDF5 + XDMF: velocity, density, vorticity",
+            "fields-output", "HDF5 + XDMF: velocity, pressure, vorticity",
             [&](long step) {
                 if (!fields) return;
-                FluidFields f = fluid->computeFields();
+                FluidFields f = fluid->computeFields(units.fieldScales());
                 fields->beginStep(step, static_cast<double>(step) * units.dt());
                 fields->addVector("velocity", *f.velocity);
-                fields->addScalar("density", *f.density);
+                fields->addScalar("pressure", *f.pressure);
                 fields->addVector("vorticity", *f.vorticity);
                 fields->endStep();
             },

@@ -44,6 +44,12 @@ TEST(UnitConverter, Physical) {
     EXPECT_NEAR(u.lengthToLattice(0.1), 50.0, 1e-12);
     EXPECT_NEAR(u.accelerationToLattice(9.81), 9.81 * 4e-4 * 4e-4 / 0.002, 1e-15);
     EXPECT_THROW(UnitConverter(s, 0.0, 0.04), std::invalid_argument);
+    // Output fields: u = u_LB dx/dt = u_LB U/u_LB; omega = omega_LB / dt; p = rho_f (dx/dt)^2 c_s^2 (rho -
+    // 1).
+    const FieldScales f = u.fieldScales();
+    EXPECT_NEAR(f.velocity * 0.04, 0.2, 1e-15);
+    EXPECT_NEAR(f.vorticity, 1.0 / u.dt(), 1e-9);
+    EXPECT_NEAR(f.pressure, 1000.0 * 5.0 * 5.0, 1e-9);
 }
 
 SceneSchema unitsSchema() {
