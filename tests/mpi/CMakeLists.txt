@@ -55,3 +55,13 @@ pibm_bad_input(machTooHigh "numerics.latticeVelocity.*Mach" "${ok}" numerics.lat
 pibm_bad_input(obstacleOutside "obstacle.center.*outside the domain" "${ok}" obstacle.center=20\ 2\ 2)
 pibm_bad_input(outputNotWritable "output.dir.*/proc/pibm" "${ok}" output.dir=/proc/pibm/out)
 pibm_bad_input(missingFile "nowhere.xml" "@${work}/nowhere.xml")
+
+# --- A solid-only scene assembles no fluid stage at all ------------------------------------------------
+set(solidOnly $<TARGET_FILE:swingingFilament>)
+set(solidScene ${PROJECT_SOURCE_DIR}/showCases/swingingFilament/swingingFilament.xml)
+add_test(NAME stages_solidOnly COMMAND ${solidOnly} ${solidScene} --dry-run)
+set_tests_properties(stages_solidOnly PROPERTIES
+  PASS_REGULAR_EXPRESSION "assembled stages \\(2\\):[^\n]*\n +1\\. solid-update[^\n]*\n +2\\. probes" TIMEOUT 60)
+add_test(NAME stagesAbsent_solidOnlyNoFluid COMMAND ${solidOnly} ${solidScene} --dry-run)
+set_tests_properties(stagesAbsent_solidOnlyNoFluid PROPERTIES
+  FAIL_REGULAR_EXPRESSION "collide-and-stream|ibm-forcing|lattice:" TIMEOUT 60)
