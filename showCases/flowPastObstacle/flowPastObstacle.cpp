@@ -6,6 +6,11 @@
 // settled part), strouhal (null without shedding), wake_length (D, from the centre line at the end),
 // slip_residual, blockage, and the stage costs.
 //
+// obstacle.shape = impeller: a flat-bladed impeller (4 blades, diameter D, height D/4, about z) turning in
+// a closed box (no-slip walls, domain.width D on each side) at tip speed U, from rest. Writes torque.csv
+// and summary.json: torque_z (lattice units, mean over the settled part), power_number
+// Np = 2 pi T / (rho N^2 D^5) (N revolutions per lattice time), revolutions, slip_residual, stable.
+//
 //   flowPastObstacle [scene.xml] [section.key=value ...] [--dry-run]
 #include <algorithm>
 #include <cmath>
@@ -35,18 +40,27 @@ SceneSchema flowPastObstacleSchema() {
     declareUnits(schema, "10", "cells per obstacle diameter D");
     declareFluid(schema);
     declareIbm(schema);
-    schema.choice("obstacle.shape", {"cylinder", "sphere"}).byDefault("cylinder");
+    schema.choice("obstacle.shape", {"cylinder", "sphere", "impeller"}).byDefault("cylinder");
     schema.real("domain.upstream").greaterThan(1).byDefault("8").describe("inflow to obstacle centre, in D");
-    schema.real("domain.downstream").greaterThan(1).byDefault("16").describe("obstacle centre to outflow, in D");
-    schema.real("domain.width").greaterThan(2).byDefault("20").describe(
-        "lateral size in D (blockage D/width; 20: 5 %)");
+    schema.real("domain.downstream")
+        .greaterThan(1)
+        .byDefault("16")
+        .describe("obstacle centre to outflow, in D");
+    schema.real("domain.width")
+        .greaterThan(2)
+        .byDefault("20")
+        .describe("lateral size in D (blockage D/width; 20: 5 %)");
     schema.integer("domain.span").atLeast(1).byDefault("4").describe("cylinder span in cells (periodic)");
     schema.choice("domain.lateral", {"velocity", "periodic"}).byDefault("velocity");
-    schema.real("flow.perturbation").atLeast(0).byDefault("0").describe(
-        "initial transverse velocity behind the obstacle, in U (triggers shedding)");
+    schema.real("flow.perturbation")
+        .atLeast(0)
+        .byDefault("0")
+        .describe("initial transverse velocity behind the obstacle, in U (triggers shedding)");
     schema.real("numerics.endTime").greaterThan(0).required().describe("in D/U");
-    schema.real("numerics.settledFrom").atLeast(0).byDefault("0.5").describe(
-        "means over t > settledFrom x endTime");
+    schema.real("numerics.settledFrom")
+        .atLeast(0)
+        .byDefault("0.5")
+        .describe("means over t > settledFrom x endTime");
     schema.string("output.dir").byDefault("results/flowPastObstacle");
     schema.real("output.diagnosticsEvery").greaterThan(0).byDefault("0.05").describe("D/U between samples");
     return schema;
@@ -77,6 +91,96 @@ double strouhal(const std::vector<double>& t, const std::vector<double>& cl) {
     return static_cast<double>(crossings.size() - 1) / (crossings.back() - crossings.front());
 }
 
+// The impeller in a closed box (obstacle.shape = impeller); see the header comment.
+int runImpeller(RunContext& context, bool dryRun) {
+    const Scene& scene = context.scene();
+    const UnitConverter units = unitsFromScene(scene);
+    const std::vector<std::string> warnings = validateUnits(scene, units, scene.boolean("fluid.les"));
+    const IbmParameters ibmParameters = ibmParametersFromScene(scene);
+    const double n = units.cellsPerLength(), spacing = scene.real("ibm.spacing");
+    const auto side = static_cast<plb::plint>(std::lround(scene.real("domain.width") * n));
+    FluidModel model = fluidModelFromScene(scene, units, ibmParameters.scheme == ForcingScheme::Guo);
+    const long lastStep = stepsFor(scene.real("numerics.endTime"), units);
+    const long settledStep = std::lround(scene.real("numerics.settledFrom") * static_cast<double>(lastStep));
+    const long diagnosticsEvery = stepsFor(scene.real("output.diagnosticsEvery"), units);
+    const double tip = units.latticeVelocity(), radius = 0.5 * n, omega = tip / radius;
+    if (static_cast<double>(side) < n + 2.0 * (ibmParameters.kernel.halfWidth() + 2.0))
+        throw scene.error("domain.width", "leaves the impeller's kernel support on the walls",
+                          "a larger value");
+
+    if (!dryRun) context.openOutput();
+    for (const std::string& w : warnings) context.log().warn(w);
+    context.recordUnits(units);
+
+    std::unique_ptr<Fluid> fluid = makeFluid(model, side, side, side);
+    DomainBoundaries box;
+    for (auto& f : box.faces) f = FaceCondition::NoSlip;
+    fluid->setBoundaries(box);
+    fluid->initialize(1.0, {0.0, 0.0, 0.0});
+    const double c = 0.5 * static_cast<double>(side - 1);
+    PrescribedMotion motion;
+    motion.angularVelocity = {0.0, 0.0, omega};
+    const std::vector<RigidBody> bodies{
+        RigidBody("impeller", impellerSurface(4, 0.1 * n, radius, 0.25 * n, spacing), {c, c, c}, motion)};
+    std::unique_ptr<ImmersedBoundary> ib = makeImmersedBoundary(*fluid, ibmParameters);
+    std::vector<Marker> markers = markersAt(bodies, 0.0);
+    ib->setMarkers(markers);
+
+    context.summary()["domain_cells"] = Json(fluid->cellCount());
+    context.summary()["markers"] = Json(static_cast<long>(markers.size()));
+    context.summary()["ibm"] = Json(ibmParameters.describe());
+    context.summary()["omega_lattice"] = omega;
+
+    StagePipeline& pipeline = context.pipeline();
+    pipeline.add("collide-and-stream", model.describe(), [&](long) { fluid->collideAndStream(); });
+    pipeline.add("rigid-motion", "impeller markers at t", [&](long step) {
+        markers = markersAt(bodies, static_cast<double>(step));
+        ib->setMarkers(markers);
+    });
+    pipeline.add("ibm-forcing", ibmParameters.describe() + ", " + std::to_string(markers.size()) + " markers",
+                 [&](long) { ib->applyForcing(); });
+    std::unique_ptr<CsvSeries> series;
+    if (!dryRun)
+        series = std::make_unique<CsvSeries>(context.outputPath("torque.csv"),
+                                             std::vector<std::string>{"t", "revolutions", "T_z", "slip"});
+    std::vector<double> settledTorque;
+    double lastTorque = 0.0;
+    pipeline.add(
+        "diagnostics", "torque, slip -> torque.csv",
+        [&](long step) {
+            const double t = static_cast<double>(step);
+            lastTorque = bodyLoads(bodies, markers, ib->field().gatherForces(), t)[0].torque[2];
+            const double slip = ib->measureSlip(tip);
+            if (!std::isfinite(lastTorque) || !std::isfinite(slip))
+                throw std::runtime_error("the flow diverged at step " + std::to_string(step));
+            if (series) series->append({t * units.dt(), omega * t / (2.0 * pi), lastTorque, slip});
+            if (step >= settledStep) settledTorque.push_back(lastTorque);
+        },
+        diagnosticsEvery);
+    if (dryRun) {
+        context.log().info(pipeline.listing());
+        return 0;
+    }
+    context.runLoop(1, lastStep, units.dt(), static_cast<double>(fluid->cellCount()));
+
+    double torque = 0.0;
+    for (double v : settledTorque) torque += v;
+    if (!settledTorque.empty()) torque /= static_cast<double>(settledTorque.size());
+    const double revolutionsPerStep = omega / (2.0 * pi);
+    const double energy = fluid->averageEnergy();
+    context.summary()["torque_z"] = torque;
+    context.summary()["torque_z_last"] = lastTorque;
+    // The fluid drags on the impeller against omega: T_z < 0; the power the impeller gives is -T omega.
+    context.summary()["power_number"] =
+        2.0 * pi * (-torque) / (revolutionsPerStep * revolutionsPerStep * std::pow(n, 5.0));
+    context.summary()["revolutions"] = revolutionsPerStep * static_cast<double>(lastStep);
+    context.summary()["slip_residual"] = ib->measureSlip(tip);
+    context.summary()["mean_kinetic_energy"] = energy;
+    context.summary()["stable"] = Json(std::isfinite(energy) && energy < tip * tip);
+    context.finish();
+    return 0;
+}
+
 int run(int argc, char** argv) {
     bool dryRun = false;
     std::vector<const char*> args;
@@ -89,12 +193,14 @@ int run(int argc, char** argv) {
     const CommandLine commandLine =
         parseCommandLine(static_cast<int>(args.size()), args.data(), "flowPastObstacle.xml");
     if (commandLine.helpRequested) {
-        RunLog().info(usage("flowPastObstacle") + "  --dry-run: validate and show the assembled stages only\n");
+        RunLog().info(usage("flowPastObstacle") +
+                      "  --dry-run: validate and show the assembled stages only\n");
         return 0;
     }
     const SceneSchema schema = flowPastObstacleSchema();
     RunContext context("flowPastObstacle", Scene::load(commandLine.sceneFile, commandLine.overrides, schema));
     const Scene& scene = context.scene();
+    if (scene.string("obstacle.shape") == "impeller") return runImpeller(context, dryRun);
 
     // Everything is read and checked before the first write.
     const UnitConverter units = unitsFromScene(scene);
@@ -110,7 +216,8 @@ int run(int argc, char** argv) {
     const plb::plint nz = cylinder ? scene.integer("domain.span") : ny;
     const double margin = ibmParameters.kernel.halfWidth() + 2.0;  // support off the inflow node layer
     if (upstream * n - 0.5 * n < margin)
-        throw scene.error("domain.upstream", "puts the obstacle's kernel support on the inflow", "a larger value");
+        throw scene.error("domain.upstream", "puts the obstacle's kernel support on the inflow",
+                          "a larger value");
     const double blockage = cylinder ? 1.0 / width : pi / 4.0 / (width * width);
     const Vec3 center{upstream * n, 0.5 * static_cast<double>(ny - 1), 0.5 * static_cast<double>(nz - 1)};
     FluidModel model = fluidModelFromScene(scene, units, ibmParameters.scheme == ForcingScheme::Guo);
@@ -138,16 +245,17 @@ int run(int argc, char** argv) {
     fluid->initialize([&](plb::plint x, plb::plint y, plb::plint, double& rho, Vec3& u) {
         rho = 1.0;
         u = {uLattice, 0.0, 0.0};
-        const double dx = (static_cast<double>(x) - center[0]) / n, dy = (static_cast<double>(y) - center[1]) / n;
+        const double dx = (static_cast<double>(x) - center[0]) / n,
+                     dy = (static_cast<double>(y) - center[1]) / n;
         if (dx > 0.5 && dx < 4.0 && std::abs(dy) < 1.0) u[1] = kick;
     });
 
     const double radius = 0.5 * n;
     std::vector<RigidBody> bodies;
-    bodies.emplace_back(cylinder ? "cylinder" : "sphere",
-                        cylinder ? cylinderSurface(radius, static_cast<double>(nz), spacing)
-                                 : sphereSurface(radius, spacing),
-                        center, PrescribedMotion{});
+    bodies.emplace_back(
+        cylinder ? "cylinder" : "sphere",
+        cylinder ? cylinderSurface(radius, static_cast<double>(nz), spacing) : sphereSurface(radius, spacing),
+        center, PrescribedMotion{});
     std::unique_ptr<ImmersedBoundary> ib = makeImmersedBoundary(*fluid, ibmParameters);
     const std::vector<Marker> markers = markersAt(bodies, 0.0);
     ib->setMarkers(markers);
@@ -174,7 +282,8 @@ int run(int argc, char** argv) {
             const BodyLoad load = bodyLoads(bodies, markers, ib->field().gatherForces(), 0.0)[0];
             const double slip = ib->measureSlip(uLattice);
             const double cd = load.force[0] / dynamicLoad, cl = load.force[1] / dynamicLoad;
-            if (!std::isfinite(cd)) throw std::runtime_error("the flow diverged at step " + std::to_string(step));
+            if (!std::isfinite(cd))
+                throw std::runtime_error("the flow diverged at step " + std::to_string(step));
             const double t = static_cast<double>(step) * units.dt();
             if (series) series->append({t, cd, cl, slip});
             if (step >= settledStep) {
@@ -204,15 +313,21 @@ int run(int argc, char** argv) {
     context.summary()["slip_residual"] = ib->measureSlip(uLattice);
     context.summary()["slip_residual_mean"] = mean(settledSlip);
     // Wake length: behind the obstacle, along the centre line, to where u_x turns positive.
-    const auto zc = static_cast<plb::plint>(nz / 2), yc = static_cast<plb::plint>(ny / 2);
-    const plb::Box3D line(0, nx - 1, yc, yc, zc, zc);
-    const std::vector<Vec3> u = fluid->velocities(line);
+    // The centre line y = (ny - 1) / 2 lies between two node rows when ny is even: their mean.
+    const auto zc = static_cast<plb::plint>(nz / 2);
+    const auto y0 = static_cast<plb::plint>(std::floor(center[1])),
+               y1 = static_cast<plb::plint>(std::ceil(center[1]));
+    std::vector<Vec3> u = fluid->velocities(plb::Box3D(0, nx - 1, y0, y0, zc, zc));
+    const std::vector<Vec3> u1 = fluid->velocities(plb::Box3D(0, nx - 1, y1, y1, zc, zc));
+    for (std::size_t i = 0; i < u.size(); ++i)
+        for (int a = 0; a < 3; ++a) u[i][a] = 0.5 * (u[i][a] + u1[i][a]);
     const auto rear = static_cast<plb::plint>(std::ceil(center[0] + radius));
     double wake = 0.0;
     if (st == 0.0) {
         // The first reversed node within one D behind the surface, then the first turn back to u_x >= 0.
         plb::plint x = rear;
-        while (x < std::min(nx - 1, rear + static_cast<plb::plint>(n)) && u[static_cast<std::size_t>(x)][0] >= 0.0)
+        while (x < std::min(nx - 1, rear + static_cast<plb::plint>(n)) &&
+               u[static_cast<std::size_t>(x)][0] >= 0.0)
             ++x;
         for (; x + 1 < nx && u[static_cast<std::size_t>(x)][0] < 0.0; ++x) {
             const double a = u[static_cast<std::size_t>(x)][0], b = u[static_cast<std::size_t>(x + 1)][0];

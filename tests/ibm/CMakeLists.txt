@@ -9,11 +9,45 @@ set(fpoScene ${PROJECT_SOURCE_DIR}/showCases/flowPastObstacle/flowPastObstacle.x
 add_test(NAME stages_flowPastObstacle COMMAND ${fpo} ${fpoScene} --dry-run)
 set_tests_properties(stages_flowPastObstacle PROPERTIES TIMEOUT 60 PASS_REGULAR_EXPRESSION
   "1\\. collide-and-stream +D3Q19 Guo-forced BGK[^\n]*\n +2\\. ibm-forcing +MDF l = 5, peskin4 kernel, Guo forcing")
-# Cylinder, Re = 20, D = 8 cells, blockage 5 % (far-field velocity faces), 30 D/U, 2 ranks.
-# Reference (Tritton 1959; Dennis & Chang 1970; reference.md sec. 4, confidence H): C_D 2.00-2.09, wake
-# length 0.91-0.94 D. Measured here: C_D = 2.51. At D = 8 the diffuse interface makes the body about
-# 0.2-0.3 dx larger per side (reference.md sec. 4), and u = 0.1 (Mach 0.17) adds compressibility, so the
-# coarse CI band is [2.0, 2.7] for C_D; the resolved values are in docs/ibm.md. No shedding: C_L ~ 0.
-add_test(NAME validation_cylinderRe20
-         COMMAND bash -c "rm -rf '${CMAKE_CURRENT_BINARY_DIR}/re20' && ${PIBM_MPIEXEC} ${PIBM_MPIEXEC_FLAGS} -n 2 '${fpo}' '${fpoScene}' numerics.resolution=8 numerics.latticeVelocity=0.1 numerics.endTime=30 domain.upstream=6 domain.downstream=12 output.dir='${CMAKE_CURRENT_BINARY_DIR}/re20' && bash '${CMAKE_CURRENT_SOURCE_DIR}/checkSummary.sh' '${CMAKE_CURRENT_BINARY_DIR}/re20/summary.json' drag_coefficient 2.0 2.7 lift_coefficient -0.01 0.01 slip_residual 0 0.01 wake_length 0.5 1.5")
-set_tests_properties(validation_cylinderRe20 PROPERTIES PROCESSORS 2 TIMEOUT 600 LABELS "validation;np2")
+# Coarse CI checks of the cylinder (each under ~2 min on 2 cores); the resolved runs are
+# benchmarks/cylinderValidation.sh, results in docs/ibm.md. All: D = 8 cells, u = 0.1 (Mach 0.17), inflow
+# 5 D upstream, outflow 10 D downstream, far-field velocity faces 20 D apart (blockage 5 %), 2 ranks.
+# Reference (unconfined, reference.md sec. 4, confidence H; Tritton 1959, Dennis & Chang 1970): Re = 20
+# C_D 2.00-2.09, L_w 0.91-0.94 D; Re = 40 C_D 1.50-1.58, L_w 2.10-2.35 D; Re = 100 St 0.164-0.166.
+# Coarse bands, stated: C_D may lie up to 30 % above the reference (the diffuse interface makes the body
+# about 0.2-0.3 dx larger, i.e. 3-4 % of D at D = 8; the inflow only 5 D upstream and the far-field faces
+# confine the flow; Mach 0.17), and the wake length within +-0.45 D (about +-3.5 dx) of the reference;
+# St within 10 %. These catch broken physics, not accuracy (docs/ibm.md has the resolved values).
+set(fpoCi numerics.resolution=8 numerics.latticeVelocity=0.1 domain.upstream=5 domain.downstream=10 domain.width=20)
+# Measured (2 ranks, shared machine, 0.7 MLUPS: ~3 min each there; ~15-30 s at the machine's unloaded
+# rate): Re = 20 C_D 2.64, L_w 1.48 D; Re = 40 C_D 1.96, L_w 3.46 D. C_D passes its band; the wake length
+# does NOT (about 1.5 x the reference at both Re): the *_wakeLength tests check it against the a-priori
+# band and fail until that is understood (open item, docs/ibm.md).
+function(pibm_cylinder_test name)
+  cmake_parse_arguments(arg "" "" "KEYS;CHECKS;WAKE" ${ARGN})
+  set(dir ${CMAKE_CURRENT_BINARY_DIR}/${name})
+  list(JOIN arg_KEYS " " keys)
+  list(JOIN arg_CHECKS " " checks)
+  add_test(NAME ${name}
+           COMMAND bash -c "rm -rf '${dir}' && ${PIBM_MPIEXEC} ${PIBM_MPIEXEC_FLAGS} -n 2 '${fpo}' '${fpoScene}' ${keys} output.dir='${dir}' && bash '${CMAKE_CURRENT_SOURCE_DIR}/checkSummary.sh' '${dir}/summary.json' ${checks}")
+  set_tests_properties(${name} PROPERTIES PROCESSORS 2 TIMEOUT 600 LABELS "validation;np2" FIXTURES_SETUP ${name})
+  if(arg_WAKE)
+    add_test(NAME ${name}_wakeLength
+             COMMAND bash '${CMAKE_CURRENT_SOURCE_DIR}/checkSummary.sh' '${dir}/summary.json' wake_length ${arg_WAKE})
+    set_tests_properties(${name}_wakeLength PROPERTIES LABELS "validation" FIXTURES_REQUIRED ${name})
+  endif()
+endfunction()
+pibm_cylinder_test(validation_cylinderRe20 KEYS ${fpoCi} flow.Re=20 numerics.endTime=20
+  CHECKS drag_coefficient 2.0 2.72 lift_coefficient -0.01 0.01 slip_residual 0 0.01 WAKE 0.46 1.39)
+pibm_cylinder_test(validation_cylinderRe40 KEYS ${fpoCi} flow.Re=40 numerics.endTime=30
+  CHECKS drag_coefficient 1.5 2.05 lift_coefficient -0.01 0.01 slip_residual 0 0.01 WAKE 1.65 2.8)
+# Re = 100 shedding (St within 10 %): not a CI test yet. At D = 8 it needs ~60 D/U (4800 steps, ~9 min on
+# the shared machine); its result is in docs/ibm.md when measured.
+
+# The impeller (4 flat blades, D = 12 cells, tip speed 0.05, Re = 50) in a closed box 2.5 D wide,
+# 3 revolutions from rest: it must stay stable (finite, bounded energy) and the fluid must drag on it
+# (torque against omega, T_z < 0); slip below 5 % of the tip speed.
+set(dir ${CMAKE_CURRENT_BINARY_DIR}/impeller)
+add_test(NAME validation_impellerBox
+         COMMAND bash -c "rm -rf '${dir}' && ${PIBM_MPIEXEC} ${PIBM_MPIEXEC_FLAGS} -n 2 '${fpo}' '${fpoScene}' obstacle.shape=impeller flow.Re=50 numerics.resolution=12 numerics.latticeVelocity=0.05 domain.width=2.5 numerics.endTime=9.5 output.diagnosticsEvery=0.1 output.dir='${dir}' && bash '${CMAKE_CURRENT_SOURCE_DIR}/checkSummary.sh' '${dir}/summary.json' revolutions 3 3.1 torque_z -1e9 0 slip_residual 0 0.05 && grep -q '\"stable\": *true' '${dir}/summary.json'")
+set_tests_properties(validation_impellerBox PROPERTIES PROCESSORS 2 TIMEOUT 600 LABELS "validation;np2")

@@ -75,7 +75,8 @@ TEST(Forcing, SlipFallsWithIterations) {
     double previous = 1e9;
     for (int l : {0, 1, 2, 3, 5}) {
         const double slip = runPlate(LatticeKind::D3Q19, false, ForcingScheme::Guo, l, 200).slip;
-        if (plb::global::mpi().isMainProcessor()) std::printf("[ slip ] warm start, l = %d: %.3e U\n", l, slip);
+        if (plb::global::mpi().isMainProcessor())
+            std::printf("[ slip ] warm start, l = %d: %.3e U\n", l, slip);
         EXPECT_LT(slip, previous) << "l = " << l;
         previous = slip;
         if (l == 5) EXPECT_LT(slip, 0.01);  // the acceptance: < 1 % at l = 5
@@ -86,7 +87,8 @@ TEST(Forcing, ColdStartSlipFallsWithIterations) {
     double previous = 1e9;
     for (int l : {0, 5}) {
         const double slip = runPlate(LatticeKind::D3Q19, false, ForcingScheme::Guo, l, 200, false).slip;
-        if (plb::global::mpi().isMainProcessor()) std::printf("[ slip ] cold start, l = %d: %.3e U\n", l, slip);
+        if (plb::global::mpi().isMainProcessor())
+            std::printf("[ slip ] cold start, l = %d: %.3e U\n", l, slip);
         EXPECT_LT(slip, previous) << "l = " << l;
         previous = slip;
     }

@@ -1,0 +1,68 @@
+#!/bin/bash
+# Resolved cylinder validation of the immersed boundary (not CI): Re = 20 and 40 (C_D, wake length),
+# Re = 100 (St, C_D), and C_D at Re = 20 over several resolutions with the observed order.
+#
+#   benchmarks/cylinderValidation.sh [build-dir] [out-dir]        (NP=2 ranks by default; NP=1 without MPI)
+#   RESOLUTIONS="8 12 16" SETS="re20 re40 re100 order" NP=2 benchmarks/cylinderValidation.sh build-ibm
+#
+# Reference (reference.md sec. 4; Tritton 1959, Dennis & Chang 1970, Williamson 1996): unconfined
+# Re = 20: C_D 2.00-2.09, L_w 0.91-0.94 D; Re = 40: C_D 1.50-1.58, L_w 2.10-2.35 D; Re = 100: St
+# 0.164-0.166, C_D 1.33-1.36 (diffuse-interface IB 1.38-1.45). Domain: inflow 8 D upstream, outflow 16 D
+# downstream, far-field velocity faces 20 D apart (blockage 5 %), span 4 cells (periodic).
+# Prints one line per run and writes <out-dir>/results.txt.
+set -euo pipefail
+build=${1:-build-ibm}
+out=${2:-results/cylinderValidation}
+np=${NP:-2}
+sets=${SETS:-re20 re40 re100 order}
+resolutions=${RESOLUTIONS:-8 12 16}
+here=$(cd "$(dirname "$0")/.." && pwd)
+exe=$build/showCases/flowPastObstacle/flowPastObstacle
+[ -x "$exe" ] || exe=$(find "$build" -name flowPastObstacle -type f -perm -u+x | head -1)
+scene=$here/showCases/flowPastObstacle/flowPastObstacle.xml
+mkdir -p "$out"
+launch() { if [ "$np" -gt 1 ]; then mpirun --allow-run-as-root --oversubscribe -n "$np" "$@"; else "$@"; fi; }
+run() {  # name, overrides...
+  local name=$1; shift
+  local start=$SECONDS
+  launch "$exe" "$scene" "$@" output.dir="$out/$name" > "$out/$name.log" 2>&1 || echo "$name failed (see $out/$name.log)"
+  python3 - "$out/$name/summary.json" "$name" "$((SECONDS - start))" "$*" <<'PY' | tee -a "$out/results.txt"
+import json, sys
+s = json.load(open(sys.argv[1]))
+f = lambda k: "null" if s.get(k) is None else "%.4f" % s[k]
+print("%-12s C_D=%s L_w=%s St=%s C_L=%s slip=%s wall=%ss  %s" % (sys.argv[2], f("drag_coefficient"),
+      f("wake_length"), f("strouhal"), f("lift_coefficient"), f("slip_residual"), sys.argv[3], sys.argv[4]))
+PY
+}
+common="domain.upstream=8 domain.downstream=16 domain.width=20"
+for set in $sets; do
+  case $set in
+    re20)  run re20_D20  $common flow.Re=20  numerics.resolution=20 numerics.latticeVelocity=0.05 numerics.endTime=40 ;;
+    re40)  run re40_D20  $common flow.Re=40  numerics.resolution=20 numerics.latticeVelocity=0.05 numerics.endTime=60 ;;
+    re100) run re100_D20 $common flow.Re=100 numerics.resolution=20 numerics.latticeVelocity=0.05 numerics.endTime=200 \
+             numerics.settledFrom=0.6 flow.perturbation=0.5 ;;
+    order) for d in $resolutions; do
+             run "order_D$d" $common flow.Re=20 numerics.resolution="$d" numerics.latticeVelocity=0.1 numerics.endTime=30
+           done
+           # Observed order p from the last three: C_D(D) = C_inf + a D^-p (any ratios; bisection on p).
+           python3 - "$out/results.txt" <<'PY' | tee -a "$out/results.txt"
+import math, re, sys
+rows = [(int(m.group(1)), float(m.group(2))) for m in
+        (re.match(r"order_D(\d+)\s+C_D=([-0-9.]+)", l) for l in open(sys.argv[1])) if m][-3:]
+if len(rows) < 3: sys.exit()
+(d1, c1), (d2, c2), (d3, c3) = rows
+q = (c1 - c2) / (c2 - c3) if c2 != c3 else float("nan")
+g = lambda p: (d1 ** -p - d2 ** -p) / (d2 ** -p - d3 ** -p) - q
+if not q > 0 or g(0.05) * g(6.0) > 0:
+    print("no monotone convergence over D = %d, %d, %d" % (d1, d2, d3)); sys.exit()
+lo, hi = 0.05, 6.0
+for _ in range(80):
+    mid = 0.5 * (lo + hi)
+    lo, hi = (mid, hi) if g(lo) * g(mid) > 0 else (lo, mid)
+p = 0.5 * (lo + hi); a = (c1 - c2) / (d1 ** -p - d2 ** -p)
+print("observed order p = %.2f over D = %d, %d, %d; extrapolated C_D(D -> inf) = %.4f" % (p, d1, d2, d3, c3 - a * d3 ** -p))
+PY
+           ;;
+    *) echo "unknown set $set" >&2; exit 2 ;;
+  esac
+done
