@@ -10,6 +10,7 @@
 #include <fstream>
 #include <iostream>
 
+#include "palabos-ibm/core/BlowUpWatch.h"
 #include "palabos-ibm/core/CommandLine.h"
 #include "palabos-ibm/io/AtomicFile.h"
 #include "palabos-ibm/io/ProgressLine.h"
@@ -112,12 +113,31 @@ void RunContext::runLoop(long first, long last, double simulatedTimePerStep, dou
     cellsPerStep_ = cellsPerStep;
     ProgressLine progress(last, simulatedTimePerStep, cellsPerStep, log_);
     const auto loopStart = std::chrono::steady_clock::now();
-    for (long step = first; step <= last; ++step) {
-        pipeline_.runStep(step);
-        ++steps_;
-        progress.update(step);
+    try {
+        for (long step = first; step <= last; ++step) {
+            pipeline_.runStep(step);
+            ++steps_;
+            progress.update(step);
+        }
+        progress.finish(last);
+    } catch (const Divergence& d) {
+        loopSeconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - loopStart).count();
+        log_.endConsoleLine();
+        log_.error(d.what());
+        Json diagnosis = Json::object();
+        diagnosis["quantity"] = d.quantity();
+        diagnosis["value"] = d.value();
+        diagnosis["step"] = d.step();
+        diagnosis["where"] = d.where();
+        diagnosis["limit"] = d.limit();
+        summary_["divergence"] = std::move(diagnosis);
+        if (lastOutput_) {
+            log_.info("writing a last output at step " + std::to_string(d.step()) + " for diagnosis");
+            lastOutput_(d.step());
+        }
+        finish("diverged");
+        throw;
     }
-    progress.finish(last);
     loopSeconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - loopStart).count();
 }
 
@@ -158,6 +178,8 @@ int runShowCase(int argc, char** argv, int (*body)(int, char**)) {
     } catch (const SceneError& e) {
         if (isMainRank()) std::cerr << "error: " << e.what() << std::endl;
         return 1;
+    } catch (const Divergence&) {
+        return 4;  // already reported by RunContext::runLoop
     } catch (const std::exception& e) {
         if (isMainRank()) std::cerr << "internal error: " << e.what() << std::endl;
         return 3;

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <chrono>
+#include <functional>
 #include <string>
 
 #include "palabos-ibm/core/StagePipeline.h"
@@ -38,7 +39,11 @@ public:
     void recordUnits(const UnitConverter& units);  // into the summary, and printed
 
     // Runs steps [first, last] through the pipeline, with a progress line. cellsPerStep for MLUPS.
+    // A Divergence thrown by a stage ends the loop: the log and summary.json get the diagnosis
+    // (status "diverged"), the last-output hook runs, the cost table is written, and it is rethrown.
     void runLoop(long first, long last, double simulatedTimePerStep, double cellsPerStep);
+    // What to write when the run diverges (e.g. the fields, for a look at where it broke). Collective.
+    void onDivergence(std::function<void(long step)> lastOutput) { lastOutput_ = std::move(lastOutput); }
 
     // Collective. Prints the cost table, completes summary.json (stages, wall time, MLUPS, status).
     void finish(const std::string& status = "completed");
@@ -55,11 +60,12 @@ private:
     std::chrono::steady_clock::time_point start_;
     double loopSeconds_ = 0.0;
     long steps_ = 0;
+    std::function<void(long)> lastOutput_;
     double cellsPerStep_ = 0.0;
 };
 
 // Wraps a showCase's main: plbInit, then `body`. A SceneError (bad input) prints one message and
-// returns 1; any other exception prints "internal error" and returns 3.
+// returns 1; a Divergence returns 4; any other exception prints "internal error" and returns 3.
 int runShowCase(int argc, char** argv, int (*body)(int, char**));
 
 }  // namespace pibm

@@ -40,6 +40,16 @@ struct FluidFields {
     ~FluidFields();
 };
 
+// Cheap health check of the flow (collective), for the blow-up watch: extremes with their nodes.
+struct FluidHealth {
+    bool finite = true;  // every node's density and velocity finite
+    std::array<long, 3> nonFiniteAt{0, 0, 0};
+    double maxSpeed = 0.0;  // lattice units
+    std::array<long, 3> maxSpeedAt{0, 0, 0};
+    double minDensity = 1.0, maxDensity = 1.0;
+    std::array<long, 3> minDensityAt{0, 0, 0}, maxDensityAt{0, 0, 0};
+};
+
 // Initial state at a node: density and velocity, lattice units.
 using InitialState = std::function<void(plb::plint x, plb::plint y, plb::plint z, double& rho, Vec3& u)>;
 // Inside test in lattice coordinates (node centres).
@@ -70,6 +80,7 @@ public:
     virtual FluidFields computeFields(const FieldScales& scales = {}) = 0;
     virtual double averageEnergy() = 0;  // mean of |u|^2 / 2 over the domain
     virtual double averageDensity() = 0;
+    virtual FluidHealth health() = 0;
     // Velocities on a box, x fastest, on every rank.
     virtual std::vector<Vec3> velocities(const plb::Box3D& box) = 0;
 

@@ -33,6 +33,7 @@ public:
     FluidFields computeFields(const FieldScales& scales = {}) override;
     double averageEnergy() override;
     double averageDensity() override;
+    FluidHealth health() override;
     std::vector<Vec3> velocities(const plb::Box3D& box) override;
 
     // For plugin code that works on the lattice itself (data processors).

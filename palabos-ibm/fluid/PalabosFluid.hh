@@ -4,6 +4,7 @@
 
 #include <mpi.h>
 
+#include <cmath>
 #include <stdexcept>
 #include <type_traits>
 
@@ -267,6 +268,72 @@ double PalabosFluid<Descriptor>::averageEnergy() {
 template <template <typename U> class Descriptor>
 double PalabosFluid<Descriptor>::averageDensity() {
     return plb::computeAverageDensity(lattice_);
+}
+
+namespace detail {
+
+// The rank whose candidate wins (the largest score), and its node, on every rank.
+inline std::array<long, 3> winningNode(double score, const std::array<long, 3>& node, double& best) {
+    struct {
+        double value;
+        int rank;
+    } mine{score, 0}, winner{0.0, 0};
+    MPI_Comm_rank(MPI_COMM_WORLD, &mine.rank);
+    MPI_Allreduce(&mine, &winner, 1, MPI_DOUBLE_INT, MPI_MAXLOC, MPI_COMM_WORLD);
+    long at[3] = {node[0], node[1], node[2]};
+    MPI_Bcast(at, 3, MPI_LONG, winner.rank, MPI_COMM_WORLD);
+    best = winner.value;
+    return {at[0], at[1], at[2]};
+}
+
+}  // namespace detail
+
+template <template <typename U> class Descriptor>
+FluidHealth PalabosFluid<Descriptor>::health() {
+    const auto& management = lattice_.getMultiBlockManagement();
+    double nonFinite = 0.0, speed = 0.0, low = -1e300, high = -1e300;
+    std::array<long, 3> nonFiniteAt{0, 0, 0}, speedAt{0, 0, 0}, lowAt{0, 0, 0}, highAt{0, 0, 0};
+    for (plb::plint blockId : management.getLocalInfo().getBlocks()) {
+        const plb::Box3D bulk = management.getBulk(blockId);
+        auto& block = lattice_.getComponent(blockId);
+        const plb::Dot3D offset = block.getLocation();
+        for (plb::plint x = bulk.x0; x <= bulk.x1; ++x)
+            for (plb::plint y = bulk.y0; y <= bulk.y1; ++y)
+                for (plb::plint z = bulk.z0; z <= bulk.z1; ++z) {
+                    const auto& cell = block.get(x - offset.x, y - offset.y, z - offset.z);
+                    plb::Array<double, 3> u;
+                    cell.computeVelocity(u);
+                    const double rho = cell.computeDensity();
+                    const double s = std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
+                    const std::array<long, 3> node{long(x), long(y), long(z)};
+                    if (!std::isfinite(s) || !std::isfinite(rho)) {
+                        if (nonFinite == 0.0) nonFiniteAt = node;
+                        nonFinite = 1.0;
+                        continue;
+                    }
+                    if (s > speed) {
+                        speed = s;
+                        speedAt = node;
+                    }
+                    if (-rho > low) {
+                        low = -rho;
+                        lowAt = node;
+                    }
+                    if (rho > high) {
+                        high = rho;
+                        highAt = node;
+                    }
+                }
+    }
+    FluidHealth h;
+    double flag = 0.0;
+    h.nonFiniteAt = detail::winningNode(nonFinite, nonFiniteAt, flag);
+    h.finite = flag == 0.0;
+    h.maxSpeedAt = detail::winningNode(speed, speedAt, h.maxSpeed);
+    h.minDensityAt = detail::winningNode(low, lowAt, h.minDensity);
+    h.minDensity = -h.minDensity;
+    h.maxDensityAt = detail::winningNode(high, highAt, h.maxDensity);
+    return h;
 }
 
 template <template <typename U> class Descriptor>

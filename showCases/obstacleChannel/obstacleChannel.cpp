@@ -12,6 +12,7 @@
 #include <memory>
 #include <string>
 
+#include "palabos-ibm/core/BlowUpWatch.h"
 #include "palabos-ibm/core/CommandLine.h"
 #include "palabos-ibm/core/RunContext.h"
 #include "palabos-ibm/fluid/Fluid.h"
@@ -30,6 +31,7 @@ SceneSchema obstacleChannelSchema() {
     SceneSchema schema;
     declareUnits(schema, "8", "cells per obstacle size D");
     declareFluid(schema);
+    declareWatch(schema);
     schema.vector3("domain.size").greaterThan(0).byDefault("12 4 4").describe("length, width, height in D");
     schema.choice("domain.lateral", {"noSlip", "freeSlip", "periodic", "velocity"}).byDefault("noSlip");
     schema.choice("obstacle.shape", {"cylinder", "sphere", "box"}).byDefault("cylinder");
@@ -130,41 +132,42 @@ int run(int argc, char** argv) {
     // The stages this scene calls for, in order.
     StagePipeline& pipeline = context.pipeline();
     pipeline.add("collide-and-stream", model.describe(), [&](long) { fluid->collideAndStream(); });
+    const WatchLimits watch = watchFromScene(scene);
+    pipeline.add(
+        "blow-up-watch", "NaN, Mach <= " + std::to_string(watch.maxMach).substr(0, 4) + ", density band",
+        [&](long step) { checkFluidHealth(fluid->health(), step, watch); }, watch.every);
     std::unique_ptr<CsvSeries> series;
-    if (!dryRun)
+    if (!dryRun) {
         series = std::make_unique<CsvSeries>(context.outputPath("diagnostics.csv"),
                                              std::vector<std::string>{"t", "energy", "density"});
+    }
     double lastEnergy = 0.0;
     pipeline.add(
         "diagnostics", "mean energy and density -> diagnostics.csv",
         [&](long step) {
             lastEnergy = fluid->averageEnergy();
-            const double rho = fluid->averageDensity();
-            if (!std::isfinite(lastEnergy) || !std::isfinite(rho)) {
-                throw std::runtime_error("the flow diverged (non-finite energy) at step " +
-                                         std::to_string(step));
-            }
-            if (series) series->append({static_cast<double>(step) * units.dt(), lastEnergy, rho});
+            if (series)
+                series->append({static_cast<double>(step) * units.dt(), lastEnergy, fluid->averageDensity()});
         },
         diagnosticsEvery);
     std::unique_ptr<FieldWriter> fields;
-    if (fieldsEvery > 0) {
-        if (!dryRun)
+    auto writeFields = [&](long step) {
+        if (!fields) {
             fields = std::make_unique<FieldWriter>(context.outputDir(), "fields", units.dx(),
                                                    std::array<double, 3>{0.0, 0.0, 0.0});
-        pipeline.add(
-            "fields-output", "HDF5 + XDMF: velocity, pressure, vorticity",
-            [&](long step) {
-                if (!fields) return;
-                FluidFields f = fluid->computeFields(units.fieldScales());
-                fields->beginStep(step, static_cast<double>(step) * units.dt());
-                fields->addVector("velocity", *f.velocity);
-                fields->addScalar("pressure", *f.pressure);
-                fields->addVector("vorticity", *f.vorticity);
-                fields->endStep();
-            },
-            stepsFor(fieldsEvery, units));
+        }
+        FluidFields f = fluid->computeFields(units.fieldScales());
+        fields->beginStep(step, static_cast<double>(step) * units.dt());
+        fields->addVector("velocity", *f.velocity);
+        fields->addScalar("pressure", *f.pressure);
+        fields->addVector("vorticity", *f.vorticity);
+        fields->endStep();
+    };
+    if (fieldsEvery > 0) {
+        pipeline.add("fields-output", "HDF5 + XDMF: velocity, pressure, vorticity", writeFields,
+                     stepsFor(fieldsEvery, units));
     }
+    context.onDivergence(writeFields);
     if (dryRun) {
         context.log().info(pipeline.listing());
         return 0;

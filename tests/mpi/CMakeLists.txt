@@ -65,3 +65,10 @@ set_tests_properties(stages_solidOnly PROPERTIES
 add_test(NAME stagesAbsent_solidOnlyNoFluid COMMAND ${solidOnly} ${solidScene} --dry-run)
 set_tests_properties(stagesAbsent_solidOnlyNoFluid PROPERTIES
   FAIL_REGULAR_EXPRESSION "collide-and-stream|ibm-forcing|lattice:" TIMEOUT 60)
+
+# --- The blow-up watch stops an unstable run with a diagnosis (1 and 2 ranks) --------------------------
+add_test(NAME blowUpWatch COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/divergence.sh ${demo} ${demoScene} ${work}/diverge1)
+add_test(NAME blowUpWatch_np2 COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/divergence.sh ${demo} ${demoScene}
+                                      ${work}/diverge2 ${PIBM_MPIEXEC} ${PIBM_MPIEXEC_FLAGS} -np 2)
+set_tests_properties(blowUpWatch PROPERTIES TIMEOUT 120)
+set_tests_properties(blowUpWatch_np2 PROPERTIES TIMEOUT 120 PROCESSORS 2)
