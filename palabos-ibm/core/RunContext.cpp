@@ -117,9 +117,34 @@ void RunContext::runLoop(long first, long last, double simulatedTimePerStep, dou
         for (long step = first; step <= last; ++step) {
             pipeline_.runStep(step);
             ++steps_;
+            lastStep_ = step;
             progress.update(step);
+            if (!saveCheckpoint_) continue;
+            if (checkpointPolicy_.every > 0 && step % checkpointPolicy_.every == 0 && step != last) {
+                writeCheckpoint(step);
+            }
+            if (step % checkpointPolicy_.pollEvery == 0 && step != last) {
+                const double elapsed =
+                    std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+                int stop = checkpointSignalReceived() || (checkpointPolicy_.wallTimeSeconds > 0 &&
+                                                          elapsed > checkpointPolicy_.wallTimeSeconds);
+                MPI_Allreduce(MPI_IN_PLACE, &stop, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
+                if (stop) {
+                    log_.endConsoleLine();
+                    log_.info("stopping at step " + std::to_string(step) +
+                              (checkpointSignalReceived() ? " on a signal" : " at the wall-time budget") +
+                              ": writing a checkpoint");
+                    writeCheckpoint(step);
+                    interrupted_ = true;
+                    break;
+                }
+            }
         }
-        progress.finish(last);
+        if (!interrupted_) {
+            if (saveCheckpoint_ && checkpointPolicy_.every > 0)
+                writeCheckpoint(last);  // a longer run can continue
+            progress.finish(last);
+        }
     } catch (const Divergence& d) {
         loopSeconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - loopStart).count();
         log_.endConsoleLine();
@@ -139,6 +164,30 @@ void RunContext::runLoop(long first, long last, double simulatedTimePerStep, dou
         throw;
     }
     loopSeconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - loopStart).count();
+}
+
+void RunContext::enableCheckpoints(const CheckpointPolicy& policy,
+                                   std::function<void(const std::string& dir)> save) {
+    checkpointPolicy_ = policy;
+    saveCheckpoint_ = std::move(save);
+    installCheckpointSignals();
+}
+
+std::string RunContext::restartCheckpoint() const {
+    const std::string spec = scene_.string("checkpoint.restart");
+    if (spec.empty()) return {};
+    return CheckpointStore(scene_.string("output.dir"), checkpointPolicy_.keep).resolve(spec, scene_);
+}
+
+void RunContext::writeCheckpoint(long step) {
+    Json state = Json::object();
+    state["time_steps_run_in_this_job"] = steps_;
+    state["scene"] = scene_.toXml();
+    const std::string dir =
+        CheckpointStore(outputDir_, checkpointPolicy_.keep).write(step, state, saveCheckpoint_);
+    summary_["last_checkpoint"] = dir;
+    summary_["last_checkpoint_step"] = step;
+    writeSummary();
 }
 
 void RunContext::finish(const std::string& status) {
@@ -161,7 +210,8 @@ void RunContext::finish(const std::string& status) {
     summary_["wall_seconds"] =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
     summary_["cell_updates_per_second"] = loop > 0 ? cellsPerStep_ * static_cast<double>(steps_) / loop : 0.0;
-    summary_["status"] = status;
+    summary_["status"] = interrupted_ && status == "completed" ? std::string("checkpointed") : status;
+    summary_["last_step"] = lastStep_;
     writeSummary();
     log_.info("results in " + outputDir_ + "/ (summary.json)");
 }

@@ -10,6 +10,7 @@
 #include <functional>
 #include <string>
 
+#include "palabos-ibm/core/Checkpoint.h"
 #include "palabos-ibm/core/StagePipeline.h"
 #include "palabos-ibm/io/Json.h"
 #include "palabos-ibm/io/RunLog.h"
@@ -45,6 +46,16 @@ public:
     // What to write when the run diverges (e.g. the fields, for a look at where it broke). Collective.
     void onDivergence(std::function<void(long step)> lastOutput) { lastOutput_ = std::move(lastOutput); }
 
+    // Checkpoints during runLoop (after openOutput): on the policy's schedule, on SIGTERM/SIGUSR1 and at
+    // the wall-time budget (then the loop stops and the status is "checkpointed"). `save(dir)` writes the
+    // showCase's state into the checkpoint folder (collective).
+    void enableCheckpoints(const CheckpointPolicy& policy, std::function<void(const std::string& dir)> save);
+    // The checkpoint folder named by checkpoint.restart ("latest" or a path), or "" for a fresh run.
+    std::string restartCheckpoint() const;
+    // The step the run stopped at (the last one run).
+    long lastStep() const { return lastStep_; }
+    bool interrupted() const { return interrupted_; }
+
     // Collective. Prints the cost table, completes summary.json (stages, wall time, MLUPS, status).
     void finish(const std::string& status = "completed");
 
@@ -61,6 +72,11 @@ private:
     double loopSeconds_ = 0.0;
     long steps_ = 0;
     std::function<void(long)> lastOutput_;
+    CheckpointPolicy checkpointPolicy_;
+    std::function<void(const std::string&)> saveCheckpoint_;
+    long lastStep_ = 0;
+    bool interrupted_ = false;
+    void writeCheckpoint(long step);
     double cellsPerStep_ = 0.0;
 };
 

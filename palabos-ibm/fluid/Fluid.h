@@ -7,6 +7,7 @@
 #include <array>
 #include <functional>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include <core/geometry3D.h>
@@ -81,6 +82,12 @@ public:
     virtual double averageEnergy() = 0;  // mean of |u|^2 / 2 over the domain
     virtual double averageDensity() = 0;
     virtual FluidHealth health() = 0;
+    // Checkpoints (collective): every population and external field, in Palabos' binary format,
+    // independent of the block decomposition (a checkpoint may be read on another number of ranks).
+    // The dynamics are not saved: the scene sets them up again before load().
+    virtual void save(const std::string& file) const = 0;
+    virtual void load(const std::string& file) = 0;
+
     // Velocities on a box, x fastest, on every rank.
     virtual std::vector<Vec3> velocities(const plb::Box3D& box) = 0;
 

@@ -34,6 +34,8 @@ public:
     double averageEnergy() override;
     double averageDensity() override;
     FluidHealth health() override;
+    void save(const std::string& file) const override { plb::saveBinaryBlock(lattice_, file); }
+    void load(const std::string& file) override { plb::loadBinaryBlock(lattice_, file); }
     std::vector<Vec3> velocities(const plb::Box3D& box) override;
 
     // For plugin code that works on the lattice itself (data processors).

@@ -25,9 +25,17 @@ std::string csvField(const std::string& text) {
 }  // namespace
 
 CsvSeries::CsvSeries(std::string path, std::vector<std::string> columns)
+    : CsvSeries(std::move(path), std::move(columns), Mode::Create) {}
+
+CsvSeries::CsvSeries(std::string path, std::vector<std::string> columns, Mode mode)
     : path_(std::move(path)), columns_(std::move(columns)), mainRank_(isMainRank()) {
     if (columns_.empty()) throw std::invalid_argument("CsvSeries '" + path_ + "': no columns");
     if (!mainRank_) return;
+    if (mode == Mode::Continue) {
+        file_.open(path_, std::ios::out | std::ios::app);
+        if (!file_) throw std::runtime_error("CsvSeries: cannot append to '" + path_ + "'");
+        return;
+    }
     file_.open(path_, std::ios::out | std::ios::trunc);
     if (!file_) throw std::runtime_error("CsvSeries: cannot create '" + path_ + "'");
     for (std::size_t i = 0; i < columns_.size(); ++i) {

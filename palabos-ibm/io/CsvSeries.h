@@ -14,6 +14,9 @@ public:
     // Creates (truncates) path and writes the header. Throws std::invalid_argument for no columns and
     // std::runtime_error naming the path when it cannot be written (on rank 0 only).
     CsvSeries(std::string path, std::vector<std::string> columns);
+    // Continue: append to an existing series (a restart restored it from a checkpoint); no header.
+    enum class Mode { Create, Continue };
+    CsvSeries(std::string path, std::vector<std::string> columns, Mode mode);
 
     CsvSeries(const CsvSeries&) = delete;
     CsvSeries& operator=(const CsvSeries&) = delete;

@@ -9,16 +9,19 @@
 #include <mpi.h>
 
 #include <cmath>
+#include <filesystem>
 #include <memory>
 #include <string>
 
 #include "palabos-ibm/core/BlowUpWatch.h"
+#include "palabos-ibm/core/Checkpoint.h"
 #include "palabos-ibm/core/CommandLine.h"
 #include "palabos-ibm/core/RunContext.h"
 #include "palabos-ibm/fluid/Fluid.h"
 #include "palabos-ibm/fluid/SceneFluid.h"
 #include "palabos-ibm/io/CsvSeries.h"
 #include "palabos-ibm/io/FieldWriter.h"
+#include "palabos-ibm/io/MainRank.h"
 #include "palabos-ibm/scene/Scene.h"
 #include "palabos-ibm/scene/SceneSchema.h"
 #include "palabos-ibm/units/SceneUnits.h"
@@ -32,6 +35,7 @@ SceneSchema obstacleChannelSchema() {
     declareUnits(schema, "8", "cells per obstacle size D");
     declareFluid(schema);
     declareWatch(schema);
+    declareCheckpoint(schema);
     schema.vector3("domain.size").greaterThan(0).byDefault("12 4 4").describe("length, width, height in D");
     schema.choice("domain.lateral", {"noSlip", "freeSlip", "periodic", "velocity"}).byDefault("noSlip");
     schema.choice("obstacle.shape", {"cylinder", "sphere", "box"}).byDefault("cylinder");
@@ -105,6 +109,7 @@ int run(int argc, char** argv) {
     const double fieldsEvery = scene.real("output.fieldsEvery");
     const long diagnosticsEvery = stepsFor(scene.real("output.diagnosticsEvery"), units);
 
+    const std::string restart = context.restartCheckpoint();  // validated before anything is written
     if (!dryRun) context.openOutput();
     for (const std::string& w : warnings) context.log().warn(w);
     context.recordUnits(units);
@@ -126,6 +131,17 @@ int run(int argc, char** argv) {
     const InsideTest inside = obstacleShape(shape, center, n);
     fluid->addSolid(inside);
     fluid->initialize(1.0, {units.latticeVelocity(), 0.0, 0.0});
+    long firstStep = 1;
+    if (!restart.empty() && !dryRun) {
+        fluid->load(restart + "/fluid.dat");
+        firstStep = static_cast<long>(CheckpointStore::readState(restart).at("step").asNumber()) + 1;
+        if (isMainRank()) {
+            std::filesystem::copy_file(restart + "/diagnostics.csv", context.outputPath("diagnostics.csv"),
+                                       std::filesystem::copy_options::overwrite_existing);
+        }
+        context.summary()["restarted_from"] = restart;
+        context.log().info("restarting from " + restart + " at step " + std::to_string(firstStep));
+    }
     context.summary()["domain_cells"] = Json(fluid->cellCount());
     context.summary()["obstacle_solid_nodes"] = Json(fluid->countSolidNodes(inside));
 
@@ -138,8 +154,9 @@ int run(int argc, char** argv) {
         [&](long step) { checkFluidHealth(fluid->health(), step, watch); }, watch.every);
     std::unique_ptr<CsvSeries> series;
     if (!dryRun) {
-        series = std::make_unique<CsvSeries>(context.outputPath("diagnostics.csv"),
-                                             std::vector<std::string>{"t", "energy", "density"});
+        series = std::make_unique<CsvSeries>(
+            context.outputPath("diagnostics.csv"), std::vector<std::string>{"t", "energy", "density"},
+            restart.empty() ? CsvSeries::Mode::Create : CsvSeries::Mode::Continue);
     }
     double lastEnergy = 0.0;
     pipeline.add(
@@ -168,12 +185,18 @@ int run(int argc, char** argv) {
                      stepsFor(fieldsEvery, units));
     }
     context.onDivergence(writeFields);
+    context.enableCheckpoints(checkpointFromScene(scene), [&](const std::string& dir) {
+        fluid->save(dir + "/fluid.dat");
+        if (series) series->flush();
+        if (isMainRank())
+            std::filesystem::copy_file(context.outputPath("diagnostics.csv"), dir + "/diagnostics.csv");
+    });
     if (dryRun) {
         context.log().info(pipeline.listing());
         return 0;
     }
 
-    context.runLoop(1, lastStep, units.dt(), static_cast<double>(fluid->cellCount()));
+    context.runLoop(firstStep, lastStep, units.dt(), static_cast<double>(fluid->cellCount()));
     context.summary()["final_mean_energy"] = lastEnergy;
     context.finish();
     return 0;

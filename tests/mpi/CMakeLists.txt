@@ -72,3 +72,18 @@ add_test(NAME blowUpWatch_np2 COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/divergenc
                                       ${work}/diverge2 ${PIBM_MPIEXEC} ${PIBM_MPIEXEC_FLAGS} -np 2)
 set_tests_properties(blowUpWatch PROPERTIES TIMEOUT 120)
 set_tests_properties(blowUpWatch_np2 PROPERTIES TIMEOUT 120 PROCESSORS 2)
+
+# --- Checkpoint and restart -------------------------------------------------------------------------------
+# N + restart + N against 2N: bit-identical on the same ranks, 1e-12 when the second half runs on 2 ranks.
+add_test(NAME restart_sameRanks COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/restart.sh ${demo} ${demoScene}
+         $<TARGET_FILE:compareFields> ${work}/restart1 1 ${PIBM_MPIEXEC} ${PIBM_MPIEXEC_FLAGS})
+add_test(NAME restart_otherRanks COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/restart.sh ${demo} ${demoScene}
+         $<TARGET_FILE:compareFields> ${work}/restart2 2 ${PIBM_MPIEXEC} ${PIBM_MPIEXEC_FLAGS})
+set_tests_properties(restart_sameRanks PROPERTIES TIMEOUT 300)
+set_tests_properties(restart_otherRanks PROPERTIES TIMEOUT 300 PROCESSORS 2)
+# SIGTERM and the wall-time budget: checkpoint, status "checkpointed", exit 0, exact continuation.
+foreach(how signal walltime)
+  add_test(NAME interrupt_${how} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/interrupt.sh ${how} ${demo} ${demoScene}
+           $<TARGET_FILE:compareFields> ${work}/interrupt_${how})
+  set_tests_properties(interrupt_${how} PROPERTIES TIMEOUT 300)
+endforeach()
