@@ -1,0 +1,21 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// The settled flapping of a sampled signal y(t): the full cycles between the first and the last upward
+// crossing of its mid-range after t_from. The period comes from estimateOscillation (PeriodEstimate.h) on
+// those samples (upward and downward crossings together); the peak-to-peak range is taken over them.
+#pragma once
+
+#include <vector>
+
+namespace pibm {
+
+struct FlappingCycles {
+    int cycles = 0;          // full cycles measured (0 or 1: not enough to trust a period)
+    double period = 0.0;     // NaN when cycles < 1
+    double peakToPeak = 0.0; // max - min over the full cycles
+    double start = 0.0, end = 0.0;  // the window
+};
+
+// Throws std::invalid_argument when t and y differ in length.
+FlappingCycles lastFullCycles(const std::vector<double>& t, const std::vector<double>& y, double from);
+
+}  // namespace pibm

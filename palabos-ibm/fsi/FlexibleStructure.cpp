@@ -1,0 +1,113 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+#include "palabos-ibm/fsi/FlexibleStructure.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "palabos-ibm/solid/SolidSolver.h"
+
+namespace pibm {
+
+namespace {
+
+Vec3 toEigen(const std::array<double, 3>& a) {
+    return Vec3(a[0], a[1], a[2]);
+}
+
+std::unique_ptr<SolidSolver> makeSolver(const StructureSpec& spec, double addedMass) {
+    if (addedMass < 0.0) throw std::invalid_argument("FlexibleStructure: negative added mass");
+    const LagrangianGrid grid =
+        spec.nj == 1 ? LagrangianGrid::filament(spec.ni, spec.spacing, toEigen(spec.origin), toEigen(spec.e1).normalized())
+                     : LagrangianGrid::flatSheet(spec.ni, spec.nj, spec.spacing, toEigen(spec.origin),
+                                                 toEigen(spec.e1), toEigen(spec.e2));
+    SolidParameters parameters;
+    parameters.density = spec.density + addedMass;
+    parameters.elastic.stretch1 = spec.tension;
+    parameters.elastic.stretch2 = spec.nj > 1 ? spec.tension : 0.0;
+    parameters.elastic.shear = spec.nj > 1 ? spec.shear : 0.0;
+    parameters.elastic.bend1 = spec.bending;
+    parameters.elastic.bend2 = spec.nj > 1 ? spec.bending : 0.0;
+    parameters.elastic.twist = spec.nj > 1 ? spec.twist : 0.0;
+    parameters.gravity = toEigen(spec.gravity);
+    parameters.edges = spec.edges;
+    TimeIntegration integration;
+    integration.scheme = spec.explicitScheme ? TimeScheme::Explicit : TimeScheme::Implicit;
+    integration.theta = spec.theta;
+    integration.newtonTolerance = spec.newtonTolerance;
+    integration.maxNewtonIterations = spec.maxNewtonIterations;
+    return std::make_unique<SolidSolver>(grid, parameters, integration);
+}
+
+}  // namespace
+
+FlexibleStructure::FlexibleStructure(const StructureSpec& spec, double addedMass)
+    : spec_(spec), addedMass_(addedMass), solver_(makeSolver(spec, addedMass)) {}
+
+FlexibleStructure::~FlexibleStructure() = default;
+FlexibleStructure::FlexibleStructure(FlexibleStructure&&) noexcept = default;
+FlexibleStructure& FlexibleStructure::operator=(FlexibleStructure&&) noexcept = default;
+
+const Eigen::Matrix3Xd& FlexibleStructure::positions() const {
+    return solver_->positions();
+}
+
+const Eigen::Matrix3Xd& FlexibleStructure::velocities() const {
+    return solver_->velocities();
+}
+
+double FlexibleStructure::pointArea(int k) const {
+    return solver_->grid().pointWeight(k);
+}
+
+double FlexibleStructure::time() const {
+    return solver_->time();
+}
+
+void FlexibleStructure::step(double dt, const Eigen::Matrix3Xd& fluidForcePerArea) {
+    solver_->setExternalForce(fluidForcePerArea);
+    lastFluidForce_.setZero();
+    for (int k = 0; k < pointCount(); ++k) lastFluidForce_ += fluidForcePerArea.col(k) * pointArea(k);
+    solver_->step(dt);
+}
+
+double FlexibleStructure::maxStrain() const {
+    const Points& x = solver_->positions();
+    const Points& x0 = solver_->grid().reference();
+    double worst = 0.0;
+    auto edge = [&](int a, int b) {
+        const double t0 = (x0.col(b) - x0.col(a)).squaredNorm();
+        worst = std::max(worst, std::abs((x.col(b) - x.col(a)).squaredNorm() - t0) / t0);
+    };
+    for (int j = 0; j < spec_.nj; ++j)
+        for (int i = 0; i + 1 < spec_.ni; ++i) edge(index(i, j), index(i + 1, j));
+    for (int j = 0; j + 1 < spec_.nj; ++j)
+        for (int i = 0; i < spec_.ni; ++i) edge(index(i, j), index(i, j + 1));
+    return worst;
+}
+
+double FlexibleStructure::maxSpeed() const {
+    const Points& v = solver_->velocities();
+    return v.cols() == 0 ? 0.0 : v.colwise().norm().maxCoeff();
+}
+
+double FlexibleStructure::kineticEnergy() const {
+    const Points& v = solver_->velocities();
+    double e = 0.0;
+    for (int k = 0; k < pointCount(); ++k) e += 0.5 * spec_.density * pointArea(k) * v.col(k).squaredNorm();
+    return e;
+}
+
+double FlexibleStructure::elasticEnergy() const {
+    return solver_->elasticEnergy();
+}
+
+long FlexibleStructure::newtonIterations() const {
+    return solver_->totalNewtonIterations();
+}
+
+Eigen::Vector3d FlexibleStructure::fluidForce() const {
+    return lastFluidForce_;
+}
+
+}  // namespace pibm

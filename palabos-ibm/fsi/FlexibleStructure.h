@@ -1,0 +1,58 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// One flexible structure of a fluid-structure scene: a SolidSolver (equation (7) of the paper) on its
+// Lagrangian grid, seen through Eigen types only, so that it can sit next to the fluid and the immersed
+// boundary (whose Vec3 is a std::array, unlike the solid's Eigen::Vector3d). Solid units L = U = rho_f = 1.
+//
+// The solver integrates with the inertia drho + m_a, m_a >= 0 the added-mass correction of the coupling
+// (FsiCoupling.h: m_a = 0 is the plain staggered scheme); the physical drho enters the energies.
+#pragma once
+
+#include <Eigen/Core>
+#include <memory>
+
+#include "palabos-ibm/fsi/StructureSpec.h"
+
+namespace pibm {
+
+class SolidSolver;
+
+class FlexibleStructure {
+public:
+    // Throws std::invalid_argument for an inconsistent spec (see SolidSolver), or drho + m_a = 0 with
+    // the explicit scheme.
+    explicit FlexibleStructure(const StructureSpec& spec, double addedMass = 0.0);
+    ~FlexibleStructure();
+    FlexibleStructure(FlexibleStructure&&) noexcept;
+    FlexibleStructure& operator=(FlexibleStructure&&) noexcept;
+
+    const StructureSpec& spec() const { return spec_; }
+    double addedMass() const { return addedMass_; }
+    int ni() const { return spec_.ni; }
+    int nj() const { return spec_.nj; }
+    int pointCount() const { return spec_.ni * spec_.nj; }
+    int index(int i, int j = 0) const { return i + spec_.ni * j; }
+
+    const Eigen::Matrix3Xd& positions() const;   // in L
+    const Eigen::Matrix3Xd& velocities() const;  // in U
+    double pointArea(int k) const;               // trapezoidal weight, in L^2 (L for a filament)
+    double time() const;                         // in L / U
+
+    // Advances by dt (L / U) under the fluid's force per unit area (rho_f U^2), 3 x N, held over the step.
+    void step(double dt, const Eigen::Matrix3Xd& fluidForcePerArea);
+
+    // Diagnostics. maxStrain: max over the grid edges along i and j of |T - T0| / T0, T = |d X / ds|^2.
+    double maxStrain() const;
+    double maxSpeed() const;       // max |V|, in U
+    double kineticEnergy() const;  // 1/2 sum drho |V|^2 area (physical drho), in rho_f U^2 L^3
+    double elasticEnergy() const;
+    long newtonIterations() const;  // in total
+    Eigen::Vector3d fluidForce() const;  // sum of the last step's fluid force per area x area
+
+private:
+    StructureSpec spec_;
+    double addedMass_;
+    std::unique_ptr<SolidSolver> solver_;
+    Eigen::Vector3d lastFluidForce_ = Eigen::Vector3d::Zero();
+};
+
+}  // namespace pibm

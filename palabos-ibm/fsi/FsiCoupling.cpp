@@ -1,0 +1,126 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+#include "palabos-ibm/fsi/FsiCoupling.h"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include "palabos-ibm/ibm/ImmersedBoundary.h"
+
+namespace pibm {
+
+CouplingScheme parseCouplingScheme(const std::string& name) {
+    if (name == "staggered") return CouplingScheme::Staggered;
+    if (name == "addedMass") return CouplingScheme::AddedMass;
+    throw std::invalid_argument("unknown coupling scheme '" + name + "' (staggered|addedMass)");
+}
+
+std::string toString(CouplingScheme scheme) {
+    return scheme == CouplingScheme::Staggered ? "staggered" : "addedMass";
+}
+
+namespace {
+
+// sum_j phi(j - r)^2, averaged over the offsets r of a marker from the nodes (exactly 3/8 for peskin4).
+double kernelSquareSum(const DeltaKernel& kernel) {
+    const int offsets = 8;
+    const int reach = static_cast<int>(std::ceil(kernel.halfWidth())) + 1;
+    double sum = 0.0;
+    for (int o = 0; o < offsets; ++o) {
+        const double r = static_cast<double>(o) / offsets;
+        for (int j = -reach; j <= reach; ++j) sum += std::pow(kernel(static_cast<double>(j) - r), 2);
+    }
+    return sum / offsets;
+}
+
+}  // namespace
+
+FsiCoupling::FsiCoupling(ImmersedBoundary& ib, LatticeFrame frame, CouplingParameters parameters)
+    : ib_(ib), frame_(frame), parameters_(parameters) {
+    if (!(frame_.cellsPerLength > 0.0) || !(frame_.latticeVelocity > 0.0))
+        throw std::invalid_argument("FsiCoupling: cells per length and lattice velocity must be positive");
+    if (!(parameters_.addedMassFactor >= 0.0))
+        throw std::invalid_argument("FsiCoupling: the added-mass factor must be >= 0");
+}
+
+FsiCoupling::~FsiCoupling() = default;
+
+double FsiCoupling::addedMass(int dimension) const {
+    if (parameters_.scheme == CouplingScheme::Staggered) return 0.0;
+    // A sheet: a slab dx / S thick (mass per area, in rho_f L); a filament: a tube (dx / S)^2 (rho_f L^2).
+    const double slab = 1.0 / (frame_.cellsPerLength * kernelSquareSum(ib_.parameters().kernel));
+    return parameters_.addedMassFactor * (dimension == 2 ? slab : slab * slab);
+}
+
+std::string FsiCoupling::describe() const {
+    std::ostringstream text;
+    if (parameters_.scheme == CouplingScheme::Staggered)
+        text << "staggered (explicit force lag)";
+    else
+        text << "added-mass corrected staggered, m_a = " << addedMass() << " rho_f L";
+    text << ", " << structures_.size() << " structure(s)";
+    return text.str();
+}
+
+FlexibleStructure& FsiCoupling::add(const StructureSpec& spec) {
+    if (!(spec.thickness > 0.0)) throw std::invalid_argument("structure '" + spec.name + "': thickness <= 0");
+    structures_.emplace_back(spec, addedMass(spec.nj > 1 ? 2 : 1));
+    return structures_.back();
+}
+
+long FsiCoupling::markerCount() const {
+    long n = 0;
+    for (const FlexibleStructure& s : structures_) n += s.pointCount();
+    return n;
+}
+
+std::array<double, 3> FsiCoupling::latticePosition(int s, int k) const {
+    const Eigen::Matrix3Xd& x = structures_[static_cast<std::size_t>(s)].positions();
+    return {frame_.origin[0] + frame_.cellsPerLength * x(0, k), frame_.origin[1] + frame_.cellsPerLength * x(1, k),
+            frame_.origin[2] + frame_.cellsPerLength * x(2, k)};
+}
+
+void FsiCoupling::placeMarkers() {
+    std::vector<Marker> markers;
+    markers.reserve(static_cast<std::size_t>(markerCount()));
+    const double n = frame_.cellsPerLength, u = frame_.latticeVelocity;
+    long id = 0;
+    for (int s = 0; s < static_cast<int>(structures_.size()); ++s) {
+        const FlexibleStructure& structure = structures_[static_cast<std::size_t>(s)];
+        const Eigen::Matrix3Xd& v = structure.velocities();
+        for (int k = 0; k < structure.pointCount(); ++k) {
+            Marker m;
+            m.position = latticePosition(s, k);
+            m.velocity = {u * v(0, k), u * v(1, k), u * v(2, k)};
+            m.weight = structure.pointArea(k) * std::pow(n, structure.nj() > 1 ? 2 : 1) *
+                       std::pow(structure.spec().thickness, structure.nj() > 1 ? 1 : 2);
+            m.body = s;
+            m.id = id++;
+            markers.push_back(m);
+        }
+    }
+    ib_.setMarkers(std::move(markers));
+}
+
+void FsiCoupling::updateStructures() {
+    const std::vector<Vec3> g = ib_.field().gatherForces();
+    if (static_cast<long>(g.size()) != markerCount())
+        throw std::logic_error("FsiCoupling: updateStructures without placeMarkers");
+    const double u = frame_.latticeVelocity;
+    time_ += frame_.dtStar();
+    if (time_ <= parameters_.releaseTime + 1e-12) return;  // still held
+    std::size_t m = 0;
+    for (FlexibleStructure& structure : structures_) {
+        // A sheet's force per area is g h; a filament's force per length g h^2 (h: thickness), over rho_0 u^2
+        // (per length: also times dx / L = 1 / n, lattice lengths to L).
+        const double h = structure.spec().thickness;
+        const double scale =
+            structure.nj() > 1 ? -h / (u * u) : -h * h / (u * u * frame_.cellsPerLength);
+        Eigen::Matrix3Xd f(3, structure.pointCount());
+        for (int k = 0; k < structure.pointCount(); ++k, ++m)
+            for (int c = 0; c < 3; ++c) f(c, k) = scale * g[m][static_cast<std::size_t>(c)];
+        structure.step(frame_.dtStar(), f);
+    }
+}
+
+}  // namespace pibm

@@ -1,0 +1,100 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// Two-way coupling of flexible structures with the immersed boundary (issue 4).
+//
+// Per fluid step, after collide-and-stream, two stages:
+//   "ibm-forcing"  placeMarkers(): one marker per solid point, at X (lattice), desired velocity U_k = V
+//                  (lattice), weight dV_k = area x thickness (dx^3); then ImmersedBoundary::applyForcing().
+//   "solid-update" updateStructures(): the reaction of the converged Lagrangian force, per unit area,
+//                  steps every structure by dt* = the fluid step in L / U.
+//
+// Units. The solid lives in L = U = rho_f = 1 with its origin at frame.origin (lattice coordinates);
+// n = cells per L, u = lattice velocity of U, rho_0 = 1 the lattice reference density:
+//   X_lattice = origin + n X,   V_lattice = u V,   dt* = u / n,
+//   force per unit area on the solid  f = -g_k h / (rho_0 u^2),   h: the marker thickness in dx,
+// since g_k (lattice force per volume, on the fluid) times h is a lattice force per area, i.e. a pressure,
+// whose unit is rho_0 u^2 in lattice units and rho_f U^2 in the solid's.
+//
+// Schemes (CouplingScheme):
+//   Staggered  the plain explicit partitioned scheme: the solid, with its own inertia drho, sees the
+//              force of the step before. Unstable when the fluid's added mass outweighs drho (drho -> 0).
+//   AddedMass  (default) the same, but the solid integrates with the inertia drho + m_a, where m_a is the
+//              added mass the forcing itself exerts: the multi-direct forcing makes the fluid under a
+//              marker move with U_k, so a change dU of the solid's velocity changes the force on it by
+//              about -m_a dU / dt with m_a = rho_f dx / sum_j phi(j)^2 (the kernel's effective slab of
+//              fluid; 3/8 for peskin4, so m_a = 8/3 dx rho_f). Moving that term to the left-hand side,
+//              (drho + m_a) dV/dt = E + f^n, is a first-order consistent linearisation of the implicit
+//              coupling (f^{n+1} ~ f^n - m_a dV/dt) that keeps the amplification of the added-mass mode
+//              at |m - m_a| / (drho + m_a) < 1, also at drho = 0, without changing drho. factor scales m_a.
+#pragma once
+
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "palabos-ibm/fsi/FlexibleStructure.h"
+
+namespace pibm {
+
+class ImmersedBoundary;
+
+enum class CouplingScheme { Staggered, AddedMass };
+CouplingScheme parseCouplingScheme(const std::string& name);  // staggered|addedMass; std::invalid_argument
+std::string toString(CouplingScheme scheme);
+
+struct LatticeFrame {
+    std::array<double, 3> origin{0.0, 0.0, 0.0};  // lattice position of the solid's origin
+    double cellsPerLength = 1.0;                  // n
+    double latticeVelocity = 1.0;                 // u
+    double dtStar() const { return latticeVelocity / cellsPerLength; }
+};
+
+struct CouplingParameters {
+    CouplingScheme scheme = CouplingScheme::AddedMass;
+    double addedMassFactor = 4.0;  // multiplies m_a (AddedMass only). Measured (docs/fsi.md): at drho = 0,
+                                   // L = 8, factor 1 diverges within 0.2 L/U, factor 4 is stable
+    double releaseTime = 0.0;      // L/U: the structures are held at rest until then (the flow develops
+                                   // around them first: no impulsive start of the solid)
+};
+
+class FsiCoupling {
+public:
+    FsiCoupling(ImmersedBoundary& ib, LatticeFrame frame, CouplingParameters parameters = {});
+    ~FsiCoupling();
+    FsiCoupling(const FsiCoupling&) = delete;
+    FsiCoupling& operator=(const FsiCoupling&) = delete;
+
+    // Adds a structure (its own parameters and edges); marker body = its index. Before the first step.
+    FlexibleStructure& add(const StructureSpec& spec);
+    std::vector<FlexibleStructure>& structures() { return structures_; }
+    const std::vector<FlexibleStructure>& structures() const { return structures_; }
+
+    // The added mass m_a per unit area of a sheet (dimension 2), in rho_f L, or per unit length of a
+    // filament (dimension 1, (dx / S)^2 rho_f), in rho_f L^2; 0 under the staggered scheme.
+    double addedMass(int dimension = 2) const;
+    const LatticeFrame& frame() const { return frame_; }
+    const CouplingParameters& parameters() const { return parameters_; }
+    std::string describe() const;  // "added-mass corrected staggered, m_a = 0.27 rho_f L"
+
+    // Collective. Markers from the structures' positions and velocities (the "ibm-forcing" stage calls
+    // this, then the immersed boundary's applyForcing()).
+    void placeMarkers();
+    // Collective. The reaction of the last forcing, per unit area, steps every structure by dt*.
+    void updateStructures();
+
+    long markerCount() const;
+    double time() const { return time_; }  // L/U, advanced by updateStructures()
+    // Lattice position of point k of structure s.
+    std::array<double, 3> latticePosition(int s, int k) const;
+
+private:
+    ImmersedBoundary& ib_;
+    LatticeFrame frame_;
+    CouplingParameters parameters_;
+    std::vector<FlexibleStructure> structures_;
+    double time_ = 0.0;
+};
+
+}  // namespace pibm

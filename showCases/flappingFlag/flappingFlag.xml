@@ -1,0 +1,49 @@
+<?xml version="1.0" ?>
+<!-- flappingFlag: the paper's Case 1, a square flag of side L pinned at its leading edge in a uniform stream
+     (Huang & Sung 2010). Lengths in L, times in L/U. Override any element: flappingFlag flag.tension=100
+     The default resolution (10 cells per L) is a coarse one that finishes in minutes on 2 cores; the paper's
+     grid is numerics.resolution=25 (Eulerian L/25, Lagrangian L/50 with flag.pointsPerCell = 2). -->
+<scene showCase="flappingFlag">
+    <flow>
+        <Re>200</Re>                    <!-- U L / nu -->
+        <Fr>0</Fr>                      <!-- g L / U^2 -->
+    </flow>
+    <fluid>
+        <lattice>D3Q27</lattice>
+        <les>false</les>
+    </fluid>
+    <flag>
+        <massRatio>1</massRatio>        <!-- rho* = drho / (rho_f L); 0 with scaling = fluid -->
+        <tension>1000</tension>         <!-- phi* (Huang & Sung; the paper ran 100) -->
+        <bending>1e-4</bending>         <!-- zeta* -->
+        <scaling>structure</scaling>    <!-- structure (the paper's) | fluid -->
+        <angle>0.1</angle>              <!-- initial inclination, units of pi -->
+        <pointsPerCell>2</pointsPerCell><!-- Lagrangian points per dx -->
+        <thickness>1</thickness>        <!-- marker thickness, dx -->
+        <scheme>implicit</scheme>       <!-- implicit (midpoint) | explicit (the paper's) -->
+    </flag>
+    <coupling>
+        <scheme>addedMass</scheme>      <!-- addedMass (stable) | staggered -->
+        <addedMassFactor>4</addedMassFactor>
+        <releaseTime>1</releaseTime>    <!-- L/U held at rest while the flow develops -->
+    </coupling>
+    <domain>
+        <size>paper</size>              <!-- paper: [-L,4L]x[-2L,2L]x[-L,L] | large: [-2L,8L]x[-4L,4L]x[-2L,2L] -->
+    </domain>
+    <ibm>
+        <iterations>5</iterations>
+        <kernel>peskin4</kernel>
+        <forcing>guo</forcing>
+    </ibm>
+    <numerics>
+        <resolution>10</resolution>     <!-- cells per L -->
+        <latticeVelocity>0.05</latticeVelocity>
+        <endTime>30</endTime>           <!-- L/U -->
+        <settledFrom>0.4</settledFrom>  <!-- cycles counted over the last 60 % -->
+    </numerics>
+    <output>
+        <dir>results/flappingFlag</dir>
+        <probeEvery>0.02</probeEvery>   <!-- L/U -->
+        <fieldsEvery>2</fieldsEvery>    <!-- L/U; 0: no fields -->
+    </output>
+</scene>
