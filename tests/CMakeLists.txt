@@ -1,5 +1,7 @@
 # Test suite: GoogleTest executables registered with CTest. MPI tests run under mpirun.
 find_package(GTest REQUIRED)
+# Checks of known, open defects (they fail today; each names its issue): off in CI, on to reproduce.
+option(PIBM_KNOWN_FAILURES "Also register the checks of known, open defects" OFF)
 
 set(PIBM_MPIEXEC ${MPIEXEC_EXECUTABLE})
 set(PIBM_MPIEXEC_FLAGS ${MPIEXEC_PREFLAGS})
@@ -9,6 +11,8 @@ if(PIBM_UID STREQUAL "0")
   list(APPEND PIBM_MPIEXEC_FLAGS --allow-run-as-root)
 endif()
 list(APPEND PIBM_MPIEXEC_FLAGS --oversubscribe)
+# The same flags as one string, for commands written as a shell line (bash -c "...").
+list(JOIN PIBM_MPIEXEC_FLAGS " " PIBM_MPIEXEC_FLAGS_STRING)
 
 add_library(pibm_test_main OBJECT testMain.cpp)
 target_link_libraries(pibm_test_main PUBLIC palabos_ibm GTest::gtest)

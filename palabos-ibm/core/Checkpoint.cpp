@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "palabos-ibm/io/AtomicFile.h"
+#include "palabos-ibm/io/MainRank.h"
 #include "palabos-ibm/scene/Scene.h"
 #include "palabos-ibm/scene/SceneSchema.h"
 
@@ -24,12 +25,6 @@ std::atomic<bool> signalReceived{false};
 
 extern "C" void onCheckpointSignal(int) {
     signalReceived.store(true);
-}
-
-bool mainRank() {
-    int rank = 0;
-    MPI_Comm_rank(MPI_COMM_WORLD, &rank);
-    return rank == 0;
 }
 
 std::string stepName(long step) {
@@ -86,15 +81,14 @@ std::string CheckpointStore::write(long step, const Json& state,
                                    const std::function<void(const std::string& dir)>& save) const {
     const fs::path final = fs::path(root_) / stepName(step);
     const fs::path temporary = fs::path(root_) / (stepName(step) + ".tmp");
-    if (mainRank()) {
+    onMainRankThenShare([&] {
         fs::create_directories(root_);
         fs::remove_all(temporary);
         fs::create_directories(temporary);
-    }
-    MPI_Barrier(MPI_COMM_WORLD);
+    });
     save(temporary.string());
     MPI_Barrier(MPI_COMM_WORLD);
-    if (mainRank()) {
+    onMainRankThenShare([&] {
         Json complete = state;
         complete["step"] = step;
         writeFileAtomically((temporary / "state.json").string(), complete.dump(2) + "\n");
@@ -111,8 +105,7 @@ std::string CheckpointStore::write(long step, const Json& state,
         }
         std::sort(all.begin(), all.end());
         for (std::size_t i = 0; i + static_cast<std::size_t>(keep_) < all.size(); ++i) fs::remove_all(all[i]);
-    }
-    MPI_Barrier(MPI_COMM_WORLD);
+    });
     return final.string();
 }
 

@@ -13,18 +13,13 @@
 #include "palabos-ibm/core/BlowUpWatch.h"
 #include "palabos-ibm/core/CommandLine.h"
 #include "palabos-ibm/io/AtomicFile.h"
+#include "palabos-ibm/io/MainRank.h"
 #include "palabos-ibm/io/ProgressLine.h"
 #include "palabos-ibm/scene/SceneError.h"
 #include "palabos-ibm/units/UnitConverter.h"
 
 namespace pibm {
 namespace {
-
-bool isMainRank() {
-    int rank = 0;
-    MPI_Comm_rank(MPI_COMM_WORLD, &rank);
-    return rank == 0;
-}
 
 int worldSize() {
     int size = 1;
@@ -92,7 +87,7 @@ void RunContext::openOutput(const std::string& dirKey) {
     if (!problem.empty()) throw scene_.error(dirKey, problem, "a directory that can be created and written");
     outputDir_ = dir;
     log_.openFile(outputPath(program_ + ".log"));
-    if (isMainRank()) writeFileAtomically(outputPath("scene.xml"), scene_.toXml());
+    onMainRankThenShare([&] { writeFileAtomically(outputPath("scene.xml"), scene_.toXml()); });
     summary_["output_dir"] = outputDir_;
     summary_["status"] = "running";
     writeSummary();
@@ -176,13 +171,35 @@ void RunContext::enableCheckpoints(const CheckpointPolicy& policy,
 std::string RunContext::restartCheckpoint() const {
     const std::string spec = scene_.string("checkpoint.restart");
     if (spec.empty()) return {};
-    return CheckpointStore(scene_.string("output.dir"), checkpointPolicy_.keep).resolve(spec, scene_);
+    const std::string dir =
+        CheckpointStore(scene_.string("output.dir"), checkpointPolicy_.keep).resolve(spec, scene_);
+    // A restart continues the same scene: only the end time, the output and the run-control keys may change.
+    const Json state = CheckpointStore::readState(dir);
+    if (state.contains("parameters")) {
+        const Json& saved = state.at("parameters");
+        for (const auto& [key, value] : scene_.values()) {
+            const bool free = key == "numerics.endTime" || key.rfind("output.", 0) == 0 ||
+                              key.rfind("checkpoint.", 0) == 0 || key.rfind("watch.", 0) == 0;
+            if (free || !saved.contains(key)) continue;
+            if (saved.at(key).asString() != value) {
+                throw scene_.error(
+                    key,
+                    "differs from the checkpoint's value '" + saved.at(key).asString() + "' (" + dir + ")",
+                    "the scene of the checkpointed run: only numerics.endTime, output.*, "
+                    "checkpoint.* and watch.* may change on restart");
+            }
+        }
+    }
+    return dir;
 }
 
 void RunContext::writeCheckpoint(long step) {
     Json state = Json::object();
     state["time_steps_run_in_this_job"] = steps_;
     state["scene"] = scene_.toXml();
+    Json parameters = Json::object();
+    for (const auto& [key, value] : scene_.values()) parameters[key] = value;
+    state["parameters"] = std::move(parameters);
     const std::string dir =
         CheckpointStore(outputDir_, checkpointPolicy_.keep).write(step, state, saveCheckpoint_);
     summary_["last_checkpoint"] = dir;
@@ -217,8 +234,8 @@ void RunContext::finish(const std::string& status) {
 }
 
 void RunContext::writeSummary() {
-    if (isMainRank() && !outputDir_.empty())
-        writeFileAtomically(outputPath("summary.json"), summary_.dump(2) + "\n");
+    if (outputDir_.empty()) return;
+    onMainRankThenShare([&] { writeFileAtomically(outputPath("summary.json"), summary_.dump(2) + "\n"); });
 }
 
 int runShowCase(int argc, char** argv, int (*body)(int, char**)) {

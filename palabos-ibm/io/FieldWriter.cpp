@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 #include "palabos-ibm/io/FieldWriter.h"
+#include "palabos-ibm/io/MainRank.h"
 
 #include <mpi.h>
 
@@ -14,11 +15,6 @@ namespace pibm {
 
 namespace {
 
-int worldRank() {
-    int rank = 0;
-    MPI_Comm_rank(MPI_COMM_WORLD, &rank);
-    return rank;
-}
 
 void writeScalarAttribute(hid_t object, const char* name, hid_t fileType, hid_t memoryType,
                           const void* value) {
@@ -32,27 +28,6 @@ void writeScalarAttribute(hid_t object, const char* name, hid_t fileType, hid_t 
 // plb::Box3D::operator== is not const.
 bool sameBox(const plb::Box3D& a, const plb::Box3D& b) {
     return a.x0 == b.x0 && a.x1 == b.x1 && a.y0 == b.y0 && a.y1 == b.y1 && a.z0 == b.z0 && a.z1 == b.z1;
-}
-
-// Rank 0 runs action; its success or failure (with the message) reaches every rank, so that all ranks
-// throw together and none is left waiting in a later collective call.
-template <typename Action>
-void onMainRankThenShare(Action&& action) {
-    std::string error;
-    if (worldRank() == 0) {
-        try {
-            action();
-        } catch (const std::exception& exception) {
-            error = exception.what();
-            if (error.empty()) error = "unknown error";
-        }
-    }
-    int length = static_cast<int>(error.size());
-    MPI_Bcast(&length, 1, MPI_INT, 0, MPI_COMM_WORLD);
-    if (length == 0) return;
-    error.resize(static_cast<std::size_t>(length));
-    MPI_Bcast(error.data(), length, MPI_CHAR, 0, MPI_COMM_WORLD);
-    throw std::runtime_error(error);
 }
 
 }  // namespace

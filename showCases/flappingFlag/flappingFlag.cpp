@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "palabos-ibm/core/BlowUpWatch.h"
 #include "palabos-ibm/core/CommandLine.h"
 #include "palabos-ibm/core/RunContext.h"
 #include "palabos-ibm/fluid/Fluid.h"
@@ -52,19 +53,39 @@ SceneSchema flappingFlagSchema() {
     schema.choice("flag.scaling", {"structure", "fluid"})
         .byDefault("structure")
         .describe("phi*, zeta* by drho U^2 (the paper's) or by rho_f U^2 L (needed at rho* = 0)");
-    schema.real("flag.angle").inRange(-0.5, 0.5).byDefault("0.1").describe("initial inclination, in units of pi");
-    schema.real("flag.pointsPerCell").greaterThan(0).byDefault("2").describe("Lagrangian points per dx (2: L/50 at L/25)");
+    schema.real("flag.angle")
+        .inRange(-0.5, 0.5)
+        .byDefault("0.1")
+        .describe("initial inclination, in units of pi");
+    schema.real("flag.pointsPerCell")
+        .greaterThan(0)
+        .byDefault("2")
+        .describe("Lagrangian points per dx (2: L/50 at L/25)");
     schema.real("flag.thickness").greaterThan(0).byDefault("1").describe("marker thickness, in dx");
-    schema.choice("flag.scheme", {"implicit", "explicit"}).byDefault("implicit").describe("solid time scheme");
+    schema.choice("flag.scheme", {"implicit", "explicit"})
+        .byDefault("implicit")
+        .describe("solid time scheme");
     schema.choice("coupling.scheme", {"addedMass", "staggered"}).byDefault("addedMass");
-    schema.real("coupling.addedMassFactor").atLeast(0).byDefault("4").describe("multiplies m_a (FsiCoupling.h)");
-    schema.real("coupling.releaseTime").atLeast(0).byDefault("1").describe("L/U the flag is held while the flow develops");
+    schema.real("coupling.addedMassFactor")
+        .atLeast(0)
+        .byDefault("4")
+        .describe("multiplies m_a (FsiCoupling.h)");
+    schema.real("coupling.releaseTime")
+        .atLeast(0)
+        .byDefault("1")
+        .describe("L/U the flag is held while the flow develops");
     schema.choice("domain.size", {"paper", "large"}).byDefault("paper");
     schema.real("numerics.endTime").greaterThan(0).required().describe("in L/U");
-    schema.real("numerics.settledFrom").atLeast(0).byDefault("0.4").describe("cycles counted for t > settledFrom x endTime");
+    schema.real("numerics.settledFrom")
+        .atLeast(0)
+        .byDefault("0.4")
+        .describe("cycles counted for t > settledFrom x endTime");
     schema.string("output.dir").byDefault("results/flappingFlag");
     schema.real("output.probeEvery").greaterThan(0).byDefault("0.02").describe("L/U between samples");
-    schema.real("output.fieldsEvery").atLeast(0).byDefault("2").describe("L/U between field outputs (0: none)");
+    schema.real("output.fieldsEvery")
+        .atLeast(0)
+        .byDefault("2")
+        .describe("L/U between field outputs (0: none)");
     return schema;
 }
 
@@ -79,7 +100,8 @@ int run(int argc, char** argv) {
         return 0;
     }
     const bool dryRun = commandLine.dryRun;
-    RunContext context("flappingFlag", Scene::load(commandLine.sceneFile, commandLine.overrides, flappingFlagSchema()));
+    RunContext context("flappingFlag",
+                       Scene::load(commandLine.sceneFile, commandLine.overrides, flappingFlagSchema()));
     const Scene& scene = context.scene();
 
     // Everything is read and checked before the first write.
@@ -88,12 +110,14 @@ int run(int argc, char** argv) {
     const IbmParameters ibmParameters = ibmParametersFromScene(scene);
     const double n = units.cellsPerLength(), u = units.latticeVelocity();
     const bool large = scene.string("domain.size") == "large";
-    const double back = large ? 2.0 : 1.0, front = large ? 8.0 : 4.0, side = large ? 4.0 : 2.0, span = large ? 2.0 : 1.0;
+    const double back = large ? 2.0 : 1.0, front = large ? 8.0 : 4.0, side = large ? 4.0 : 2.0,
+                 span = large ? 2.0 : 1.0;
     const auto nx = static_cast<plb::plint>(std::lround((back + front) * n)) + 1;
     const auto ny = static_cast<plb::plint>(std::lround(2.0 * side * n)) + 1;
     const auto nz = static_cast<plb::plint>(std::lround(2.0 * span * n)) + 1;
     if (n * back < ibmParameters.kernel.halfWidth() + 2.0)
-        throw scene.error("numerics.resolution", "puts the leading edge's kernel support on the inflow", "at least 4");
+        throw scene.error("numerics.resolution", "puts the leading edge's kernel support on the inflow",
+                          "at least 4");
     const double massRatio = scene.real("flag.massRatio");
     const SolidScaling scaling = parseSolidScaling(scene.string("flag.scaling"));
     if (massRatio == 0.0 && scaling == SolidScaling::Structure)
@@ -105,7 +129,8 @@ int run(int argc, char** argv) {
     const double shearStar = scene.has("flag.shear") ? scene.real("flag.shear") : scene.real("flag.tension");
     const double shear = scaling == SolidScaling::Structure ? shearStar * massRatio : shearStar;
     const double angle = pi * scene.real("flag.angle");
-    const int points = std::max(3, static_cast<int>(std::lround(scene.real("flag.pointsPerCell") * n)) + 1) | 1;
+    const int points =
+        std::max(3, static_cast<int>(std::lround(scene.real("flag.pointsPerCell") * n)) + 1) | 1;
     StructureSpec spec;
     spec.name = "flag";
     spec.ni = spec.nj = points;  // odd: a point at the trailing edge's midpoint
@@ -163,15 +188,24 @@ int run(int argc, char** argv) {
 
     StagePipeline& pipeline = context.pipeline();
     pipeline.add("collide-and-stream", model.describe(), [&](long) { fluid->collideAndStream(); });
-    pipeline.add("ibm-forcing",
-                 ibmParameters.describe() + ", " + std::to_string(coupling.markerCount()) + " markers at the flag",
-                 [&](long) {
-                     coupling.placeMarkers();
-                     ib->applyForcing();
-                 });
-    pipeline.add("solid-update",
-                 std::string(spec.explicitScheme ? "explicit" : "implicit midpoint") + " solid, " + coupling.describe(),
-                 [&](long) { coupling.updateStructures(); });
+    pipeline.add(
+        "ibm-forcing",
+        ibmParameters.describe() + ", " + std::to_string(coupling.markerCount()) + " markers at the flag",
+        [&](long) {
+            coupling.placeMarkers();
+            ib->applyForcing();
+        });
+    pipeline.add(
+        "solid-update",
+        std::string(spec.explicitScheme ? "explicit" : "implicit midpoint") + " solid, " +
+            coupling.describe(),
+        [&](long step) {
+            try {
+                coupling.updateStructures();
+            } catch (const std::runtime_error& e) {  // the solid's Newton failed, or it left the reals
+                throw Divergence("solid update", NAN, step, "the flag", e.what());
+            }
+        });
     std::unique_ptr<CsvSeries> edgeSeries, forceSeries;
     if (!dryRun) {
         edgeSeries = std::make_unique<CsvSeries>(context.outputPath("trailing_edge.csv"),
@@ -215,8 +249,9 @@ int run(int argc, char** argv) {
                 fields->addVector("vorticity", *f.vorticity);
                 fields->endStep();
                 if (isMainRank())
-                    writeSurfaceVtk(context.outputPath("flag_" + std::to_string(step) + ".vtk"), flag.positions(),
-                                    flag.ni(), flag.nj(), static_cast<double>(step) * dtStar);
+                    writeSurfaceVtk(context.outputPath("flag_" + std::to_string(step) + ".vtk"),
+                                    flag.positions(), flag.ni(), flag.nj(),
+                                    static_cast<double>(step) * dtStar);
             },
             fieldsEvery);
     }

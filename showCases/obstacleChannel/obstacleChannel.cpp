@@ -91,6 +91,12 @@ int run(int argc, char** argv) {
     const auto size = scene.vector3("domain.size");
     const plb::plint nx = std::lround(size[0] * n), ny = std::lround(size[1] * n),
                      nz = std::lround(size[2] * n);
+    for (const plb::plint cells : {nx, ny, nz}) {
+        if (cells < 4) {
+            throw scene.error("domain.size", "gives fewer than 4 cells along an axis at this resolution",
+                              "at least 4 cells along each axis (size times numerics.resolution)");
+        }
+    }
     const auto centerD = scene.vector3("obstacle.center");
     const std::string shape = scene.string("obstacle.shape");
     for (int i = 0; i < 3; ++i) {
@@ -135,10 +141,10 @@ int run(int argc, char** argv) {
     if (!restart.empty() && !dryRun) {
         fluid->load(restart + "/fluid.dat");
         firstStep = static_cast<long>(CheckpointStore::readState(restart).at("step").asNumber()) + 1;
-        if (isMainRank()) {
+        onMainRankThenShare([&] {
             std::filesystem::copy_file(restart + "/diagnostics.csv", context.outputPath("diagnostics.csv"),
                                        std::filesystem::copy_options::overwrite_existing);
-        }
+        });
         context.summary()["restarted_from"] = restart;
         context.log().info("restarting from " + restart + " at step " + std::to_string(firstStep));
     }
@@ -188,8 +194,9 @@ int run(int argc, char** argv) {
     context.enableCheckpoints(checkpointFromScene(scene), [&](const std::string& dir) {
         fluid->save(dir + "/fluid.dat");
         if (series) series->flush();
-        if (isMainRank())
+        onMainRankThenShare([&] {
             std::filesystem::copy_file(context.outputPath("diagnostics.csv"), dir + "/diagnostics.csv");
+        });
     });
     if (dryRun) {
         context.log().info(pipeline.listing());

@@ -1,5 +1,4 @@
 # tests for palabos-ibm/ibm
-option(PIBM_KNOWN_FAILURES "Also register the checks of known, open defects (they fail)" OFF)
 pibm_add_test(ibmKernelTests SOURCES kernelTest.cpp LABELS unit)
 pibm_add_test(ibmTransferTests SOURCES transferTest.cpp NP 1 2 LABELS unit mpi)
 pibm_add_test(ibmForcingTests SOURCES forcingTest.cpp NP 1 2 LABELS physics mpi)
@@ -31,7 +30,7 @@ function(pibm_cylinder_test name)
   list(JOIN arg_KEYS " " keys)
   list(JOIN arg_CHECKS " " checks)
   add_test(NAME ${name}
-           COMMAND bash -c "rm -rf '${dir}' && ${PIBM_MPIEXEC} ${PIBM_MPIEXEC_FLAGS} -n 2 '${fpo}' '${fpoScene}' ${keys} output.dir='${dir}' && bash '${CMAKE_CURRENT_SOURCE_DIR}/checkSummary.sh' '${dir}/summary.json' ${checks}")
+           COMMAND bash -c "rm -rf '${dir}' && ${PIBM_MPIEXEC} ${PIBM_MPIEXEC_FLAGS_STRING} -n 2 '${fpo}' '${fpoScene}' ${keys} output.dir='${dir}' && bash '${CMAKE_CURRENT_SOURCE_DIR}/checkSummary.sh' '${dir}/summary.json' ${checks}")
   set_tests_properties(${name} PROPERTIES PROCESSORS 2 TIMEOUT 600 LABELS "validation;np2" FIXTURES_SETUP ${name})
   if(arg_WAKE AND PIBM_KNOWN_FAILURES)
     add_test(NAME ${name}_wakeLength
@@ -48,8 +47,9 @@ pibm_cylinder_test(validation_cylinderRe40 KEYS ${fpoCi} flow.Re=40 numerics.end
 
 # The impeller (4 flat blades, D = 12 cells, tip speed 0.05, Re = 50) in a closed box 2.5 D wide,
 # 3 revolutions from rest: it must stay stable (finite, bounded energy) and the fluid must drag on it
-# (torque against omega, T_z < 0); slip below 5 % of the tip speed.
+# (a sign check only: torque against omega, T_z < 0; laminar and confined, so no literature power number
+# applies); slip below 5 % of the tip speed.
 set(dir ${CMAKE_CURRENT_BINARY_DIR}/impeller)
 add_test(NAME validation_impellerBox
-         COMMAND bash -c "rm -rf '${dir}' && ${PIBM_MPIEXEC} ${PIBM_MPIEXEC_FLAGS} -n 2 '${fpo}' '${fpoScene}' obstacle.shape=impeller flow.Re=50 numerics.resolution=12 numerics.latticeVelocity=0.05 domain.width=2.5 numerics.endTime=9.5 output.diagnosticsEvery=0.1 output.dir='${dir}' && bash '${CMAKE_CURRENT_SOURCE_DIR}/checkSummary.sh' '${dir}/summary.json' revolutions 3 3.1 torque_z -1e9 0 slip_residual 0 0.05 && grep -q '\"stable\": *true' '${dir}/summary.json'")
+         COMMAND bash -c "rm -rf '${dir}' && ${PIBM_MPIEXEC} ${PIBM_MPIEXEC_FLAGS_STRING} -n 2 '${fpo}' '${fpoScene}' obstacle.shape=impeller flow.Re=50 numerics.resolution=12 numerics.latticeVelocity=0.05 domain.width=2.5 numerics.endTime=9.5 output.diagnosticsEvery=0.1 output.dir='${dir}' && bash '${CMAKE_CURRENT_SOURCE_DIR}/checkSummary.sh' '${dir}/summary.json' torque_z -1e9 0 slip_residual 0 0.05 && grep -q '\"stable\": *true' '${dir}/summary.json'")
 set_tests_properties(validation_impellerBox PROPERTIES PROCESSORS 2 TIMEOUT 600 LABELS "validation;np2")

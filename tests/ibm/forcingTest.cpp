@@ -79,7 +79,9 @@ TEST(Forcing, SlipFallsWithIterations) {
             std::printf("[ slip ] warm start, l = %d: %.3e U\n", l, slip);
         EXPECT_LT(slip, previous) << "l = " << l;
         previous = slip;
-        if (l == 5) EXPECT_LT(slip, 0.01);  // the acceptance: < 1 % at l = 5
+        if (l == 5) {
+            EXPECT_LT(slip, 0.01);  // the acceptance: < 1 % at l = 5
+        }
     }
 }
 

@@ -47,8 +47,12 @@ TEST(DeltaKernel, MomentsAtEveryOffset) {
             } else {
                 EXPECT_NEAR(m.first, 0.0, 1e-14) << toString(kind) << " x = " << x;
             }
-            if (kind == KernelKind::Peskin4) EXPECT_NEAR(m.squares, 3.0 / 8.0, 1e-14) << "x = " << x;
-            if (kind == KernelKind::Roma3) EXPECT_NEAR(m.squares, 0.5, 1e-14) << "x = " << x;
+            if (kind == KernelKind::Peskin4) {
+                EXPECT_NEAR(m.squares, 3.0 / 8.0, 1e-14) << "x = " << x;
+            }
+            if (kind == KernelKind::Roma3) {
+                EXPECT_NEAR(m.squares, 0.5, 1e-14) << "x = " << x;
+            }
         }
     }
 }

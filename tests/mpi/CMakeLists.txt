@@ -26,13 +26,13 @@ function(pibm_stage_absent name regex)
   add_test(NAME stagesAbsent_${name} COMMAND ${demo} ${demoScene} --dry-run ${ARGN})
   set_tests_properties(stagesAbsent_${name} PROPERTIES FAIL_REGULAR_EXPRESSION "${regex}" TIMEOUT 60)
 endfunction()
-# Default scene: plain BGK on D3Q19, no forcing, no LES; three stages.
-pibm_stage_test(default "assembled stages \\(3\\):[^\n]*\n +1\\. collide-and-stream +D3Q19 BGK +\\(every step\\)\n +2\\. diagnostics[^\n]*\n +3\\. fields-output")
+# Default scene: plain BGK on D3Q19, no forcing, no LES; four stages.
+pibm_stage_test(default "assembled stages \\(4\\):[^\n]*\n +1\\. collide-and-stream +D3Q19 BGK +\\(every step\\)\n +2\\. blow-up-watch[^\n]*\n +3\\. diagnostics[^\n]*\n +4\\. fields-output")
 pibm_stage_absent(defaultNoLesNoForcing "Smagorinsky|Guo-forced")
 # LES only when asked for.
 pibm_stage_test(les "1\\. collide-and-stream +D3Q27 Smagorinsky BGK \\(c_s = 0\\.12\\)" fluid.les=true fluid.smagorinsky=0.12 fluid.lattice=D3Q27)
 # No field output stage when output.fieldsEvery = 0.
-pibm_stage_test(noFields "assembled stages \\(2\\):" output.fieldsEvery=0)
+pibm_stage_test(noFields "assembled stages \\(3\\):" output.fieldsEvery=0)
 pibm_stage_absent(noFields "fields-output" output.fieldsEvery=0)
 # A dry run writes nothing.
 add_test(NAME dryRunWritesNothing COMMAND bash -c "rm -rf '${work}/dry' && '${demo}' '${demoScene}' --dry-run output.dir='${work}/dry' && test ! -e '${work}/dry'")

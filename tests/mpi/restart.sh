@@ -19,8 +19,18 @@ tolerance=0
 if [ "$np2" -eq 1 ]; then
   cmp "$work/whole/diagnostics.csv" "$work/split/diagnostics.csv" || { echo "FAIL: series differ"; exit 1; }
 else
+  paste -d, "$work/whole/diagnostics.csv" "$work/split/diagnostics.csv" | awk -F, '
+    NR == 1 { n = NF / 2; next }
+    NF != 2 * n { bad = 1 }
+    { for (i = 1; i <= n; i++) { a = $i; b = $(i + n); d = a - b; if (d < 0) d = -d; m = (a < 0 ? -a : a);
+        if (d > 1e-12 * (m > 1e-300 ? m : 1)) bad = 1 } }
+    END { exit bad }' || { echo "FAIL: series differ by more than 1e-12 relative"; exit 1; }
   [ "$(wc -l <"$work/whole/diagnostics.csv")" -eq "$(wc -l <"$work/split/diagnostics.csv")" ] || {
     echo "FAIL: series lengths differ"; exit 1; }
 fi
+# A restart must continue the same scene: a changed physical parameter is refused, nothing written.
+if "$mpirun" "${flags[@]}" -np 1 "$exe" "$scene" "${common[@]}" output.dir="$work/split" checkpoint.restart=latest \
+    flow.Re=41 >"$work/mismatch.log" 2>&1; then echo "FAIL: a restart with another flow.Re was accepted"; exit 1; fi
+grep -q "flow.Re.*differs from the checkpoint" "$work/mismatch.log" || { cat "$work/mismatch.log"; echo "FAIL: message"; exit 1; }
 grep -q '"restarted_from"' "$work/split/summary.json" || { echo "FAIL: summary.json has no restarted_from"; exit 1; }
 echo "ok: restart reproduces the uninterrupted run"

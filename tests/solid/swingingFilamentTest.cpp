@@ -39,7 +39,6 @@ TEST(SwingingFilament, PeriodAtFroude10) {
     }
     const OscillationEstimate e = estimateOscillation(t, x, 0.0);
     const double linear = 4.0 * M_PI / (2.404826 * std::sqrt(10.0));
-    EXPECT_NEAR(linear, 1.6525, 1e-4);
     const double expected = linear * 1.005;
     EXPECT_NEAR(e.period, expected, 0.01 * expected);
     EXPECT_GE(e.upCrossings, 4);

@@ -58,6 +58,14 @@ int run(const std::string& fileA, const std::string& fileB, double relTol) {
         return exitError;
     }
     bool allSame = true;
+    for (const std::string& name : datasetsB) {  // a field that only b has is a difference too
+        bool inA = false;
+        for (const std::string& other : datasets) inA = inA || other == name;
+        if (!inA) {
+            std::printf("%-24s missing in %s  FAIL\n", name.c_str(), fileA.c_str());
+            allSame = false;
+        }
+    }
     for (const std::string& name : datasets) {
         bool inB = false;
         for (const std::string& other : datasetsB) inB = inB || other == name;
