@@ -5,13 +5,15 @@
 //   build/benchmarks/fluidOnlyBenchmark [--benchmark_repetitions=5]           (1 rank)
 //   mpirun -np 2 build/benchmarks/fluidOnlyBenchmark                            (2 ranks)
 // Prints million cell updates per second (MLUPS) for each, then the ratio plugin / stock per case.
-// Iteration counts are fixed: every rank must run the same number of collective steps.
+// Iteration counts are fixed: every rank must run the same number of collective steps (and so random
+// interleaving, which draws a different order per rank, is refused on several ranks).
 #include <benchmark/benchmark.h>
 #include <mpi.h>
 
 #include <cstdio>
 #include <map>
 #include <memory>
+#include <string>
 
 #include "palabos-ibm/core/StagePipeline.h"
 #include "palabos-ibm/fluid/PalabosFluid.h"
@@ -131,9 +133,17 @@ int main(int argc, char** argv) {
         pluginPipeline(s, model(LatticeKind::D3Q27, Collision::Smagorinsky, true));
     });
 
-    benchmark::Initialize(&argc, argv);
-    int rank = 0;
+    int rank = 0, size = 1;
     MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+    MPI_Comm_size(MPI_COMM_WORLD, &size);
+    for (int i = 1; i < argc; ++i) {
+        // Random interleaving draws a different order on each rank: their collective steps would not match.
+        if (size > 1 && std::string(argv[i]).rfind("--benchmark_enable_random_interleaving=true", 0) == 0) {
+            if (rank == 0) std::fprintf(stderr, "error: random interleaving works on one rank only\n");
+            return 2;
+        }
+    }
+    benchmark::Initialize(&argc, argv);
     if (rank == 0) {
         RatioReporter reporter;
         benchmark::RunSpecifiedBenchmarks(&reporter);
