@@ -15,6 +15,7 @@
 #include <memory>
 #include <string>
 
+#include "SampleReporter.h"
 #include "palabos-ibm/core/StagePipeline.h"
 #include "palabos-ibm/fluid/PalabosFluid.h"
 
@@ -63,46 +64,16 @@ FluidModel model(LatticeKind lattice, Collision collision, bool forced) {
     return m;
 }
 
-// Keeps the MLUPS of every run and prints the plugin/stock ratios at the end.
-class RatioReporter : public benchmark::ConsoleReporter {
-public:
-    void ReportRuns(const std::vector<Run>& runs) override {
-        ConsoleReporter::ReportRuns(runs);
-        for (const Run& run : runs) {
-            if (run.run_type != Run::RT_Iteration) continue;
-            const auto it = run.counters.find("MLUPS");
-            if (it != run.counters.end()) samples_[run.benchmark_name()].push_back(it->second.value);
-        }
+// The MLUPS of every run; the plugin/stock ratios at the end.
+void printRatios(const bench::SampleReporter& r) {
+    std::printf("\n%-34s %12s %12s %8s\n", "case (median of repetitions)", "stock MLUPS", "plugin MLUPS",
+                "ratio");
+    for (const char* name : {"D3Q19_BGK", "D3Q27_BGK", "ForcedD3Q27_Smagorinsky"}) {
+        const double stock = r.median("stock/" + std::string(name));
+        const double plugin = r.median("plugin/" + std::string(name));
+        std::printf("%-34s %12.2f %12.2f %8.3f\n", name, stock, plugin, stock > 0 ? plugin / stock : 0.0);
     }
-    void printRatios() const {
-        std::printf("\n%-34s %12s %12s %8s\n", "case (median of repetitions)", "stock MLUPS", "plugin MLUPS",
-                    "ratio");
-        for (const char* name : {"D3Q19_BGK", "D3Q27_BGK", "ForcedD3Q27_Smagorinsky"}) {
-            const double stock = median("stock/" + std::string(name));
-            const double plugin = median("plugin/" + std::string(name));
-            std::printf("%-34s %12.2f %12.2f %8.3f\n", name, stock, plugin, stock > 0 ? plugin / stock : 0.0);
-        }
-    }
-
-private:
-    double median(const std::string& prefix) const {
-        for (const auto& [name, values] : samples_) {
-            if (name.rfind(prefix, 0) == 0 && !values.empty()) {
-                std::vector<double> v = values;
-                std::sort(v.begin(), v.end());
-                return v[v.size() / 2];
-            }
-        }
-        return 0.0;
-    }
-    std::map<std::string, std::vector<double>> samples_;
-};
-
-class SilentReporter : public benchmark::BenchmarkReporter {
-public:
-    bool ReportContext(const Context&) override { return true; }
-    void ReportRuns(const std::vector<Run>&) override {}
-};
+}
 
 }  // namespace
 
@@ -145,11 +116,14 @@ int main(int argc, char** argv) {
     }
     benchmark::Initialize(&argc, argv);
     if (rank == 0) {
-        RatioReporter reporter;
+        bench::SampleReporter reporter([](const benchmark::BenchmarkReporter::Run& run) {
+            const auto it = run.counters.find("MLUPS");
+            return it != run.counters.end() ? it->second.value : 0.0;
+        });
         benchmark::RunSpecifiedBenchmarks(&reporter);
-        reporter.printRatios();
+        printRatios(reporter);
     } else {
-        SilentReporter reporter;
+        bench::SilentReporter reporter;
         benchmark::RunSpecifiedBenchmarks(&reporter);
     }
     return 0;

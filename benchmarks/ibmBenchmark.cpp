@@ -21,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "SampleReporter.h"
 #include "palabos-ibm/fluid/Fluid.h"
 #include "palabos-ibm/fluid/Palabos.h"
 #include "palabos-ibm/ibm/ImmersedBoundary.h"
@@ -87,45 +88,17 @@ void run(benchmark::State& state, Part part) {
     }
 }
 
-// Keeps the real time of every run and prints the IBM share per D at the end.
-class ShareReporter : public benchmark::ConsoleReporter {
-public:
-    void ReportRuns(const std::vector<Run>& runs) override {
-        ConsoleReporter::ReportRuns(runs);
-        for (const Run& run : runs)
-            if (run.run_type == Run::RT_Iteration)
-                samples_[run.benchmark_name()].push_back(run.GetAdjustedRealTime());
+// The IBM share per D at the end, from the medians of the real times.
+void printShares(const bench::SampleReporter& r, const std::vector<long>& diameters) {
+    std::printf("\n%-6s %12s %12s %12s %10s\n", "D", "fluid ms", "ibm ms", "step ms", "IBM share");
+    for (long d : diameters) {
+        const std::string tag = "/" + std::to_string(d);
+        const double fluid = r.median("fluid" + tag), ibm = r.median("ibm" + tag),
+                     step = r.median("step" + tag);
+        std::printf("%-6ld %12.2f %12.2f %12.2f %9.1f%%\n", d, fluid, ibm, step,
+                    step > 0 ? 100.0 * ibm / step : 0.0);
     }
-    void printShares(const std::vector<long>& diameters) const {
-        std::printf("\n%-6s %12s %12s %12s %10s\n", "D", "fluid ms", "ibm ms", "step ms", "IBM share");
-        for (long d : diameters) {
-            const std::string tag = "/" + std::to_string(d);
-            const double fluid = median("fluid" + tag), ibm = median("ibm" + tag),
-                         step = median("step" + tag);
-            std::printf("%-6ld %12.2f %12.2f %12.2f %9.1f%%\n", d, fluid, ibm, step,
-                        step > 0 ? 100.0 * ibm / step : 0.0);
-        }
-    }
-
-private:
-    double median(const std::string& prefix) const {
-        for (const auto& [name, values] : samples_) {
-            if (name.rfind(prefix, 0) == 0 && !values.empty()) {
-                std::vector<double> v = values;
-                std::sort(v.begin(), v.end());
-                return v[v.size() / 2];
-            }
-        }
-        return 0.0;
-    }
-    std::map<std::string, std::vector<double>> samples_;
-};
-
-class SilentReporter : public benchmark::BenchmarkReporter {
-public:
-    bool ReportContext(const Context&) override { return true; }
-    void ReportRuns(const std::vector<Run>&) override {}
-};
+}
 
 }  // namespace
 
@@ -146,11 +119,12 @@ int main(int argc, char** argv) {
     int rank = 0;
     MPI_Comm_rank(MPI_COMM_WORLD, &rank);
     if (rank == 0) {
-        ShareReporter reporter;
+        bench::SampleReporter reporter(
+            [](const benchmark::BenchmarkReporter::Run& run) { return run.GetAdjustedRealTime(); });
         benchmark::RunSpecifiedBenchmarks(&reporter);
-        reporter.printShares(diameters);
+        printShares(reporter, diameters);
     } else {
-        SilentReporter reporter;
+        bench::SilentReporter reporter;
         benchmark::RunSpecifiedBenchmarks(&reporter);
     }
     return 0;

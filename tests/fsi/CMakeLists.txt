@@ -20,6 +20,6 @@ set_tests_properties(stages_flappingFlag PROPERTIES TIMEOUT 60 PASS_REGULAR_EXPR
 set(dir ${CMAKE_CURRENT_BINARY_DIR}/flag)
 if(PIBM_KNOWN_FAILURES)
 add_test(NAME validation_flappingFlag
-         COMMAND bash -c "rm -rf '${dir}' && ${PIBM_MPIEXEC} ${PIBM_MPIEXEC_FLAGS_STRING} -n 2 '${ff}' '${ffScene}' numerics.resolution=8 numerics.endTime=25 output.fieldsEvery=0 output.dir='${dir}' && bash '${CMAKE_CURRENT_SOURCE_DIR}/checkSummary.sh' '${dir}/summary.json' amplitude 0.2 10 strouhal 0.198 0.33 && grep -q '\"stable\": *true' '${dir}/summary.json'")
+         COMMAND bash -c "rm -rf '${dir}' && ${PIBM_MPIEXEC} ${PIBM_MPIEXEC_FLAGS_STRING} -n 2 '${ff}' '${ffScene}' numerics.resolution=8 numerics.endTime=25 output.fieldsEvery=0 output.dir='${dir}' && bash '${PROJECT_SOURCE_DIR}/tests/tools/checkSummary.sh' '${dir}/summary.json' amplitude 0.2 10 strouhal 0.198 0.33 && grep -q '\"stable\": *true' '${dir}/summary.json'")
 set_tests_properties(validation_flappingFlag PROPERTIES PROCESSORS 2 TIMEOUT 600 LABELS "validation;np2;fsi")
 endif()

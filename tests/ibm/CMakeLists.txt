@@ -30,11 +30,11 @@ function(pibm_cylinder_test name)
   list(JOIN arg_KEYS " " keys)
   list(JOIN arg_CHECKS " " checks)
   add_test(NAME ${name}
-           COMMAND bash -c "rm -rf '${dir}' && ${PIBM_MPIEXEC} ${PIBM_MPIEXEC_FLAGS_STRING} -n 2 '${fpo}' '${fpoScene}' ${keys} output.dir='${dir}' && bash '${CMAKE_CURRENT_SOURCE_DIR}/checkSummary.sh' '${dir}/summary.json' ${checks}")
+           COMMAND bash -c "rm -rf '${dir}' && ${PIBM_MPIEXEC} ${PIBM_MPIEXEC_FLAGS_STRING} -n 2 '${fpo}' '${fpoScene}' ${keys} output.dir='${dir}' && bash '${PROJECT_SOURCE_DIR}/tests/tools/checkSummary.sh' '${dir}/summary.json' ${checks}")
   set_tests_properties(${name} PROPERTIES PROCESSORS 2 TIMEOUT 600 LABELS "validation;np2" FIXTURES_SETUP ${name})
   if(arg_WAKE AND PIBM_KNOWN_FAILURES)
     add_test(NAME ${name}_wakeLength
-             COMMAND bash '${CMAKE_CURRENT_SOURCE_DIR}/checkSummary.sh' '${dir}/summary.json' wake_length ${arg_WAKE})
+             COMMAND bash ${PROJECT_SOURCE_DIR}/tests/tools/checkSummary.sh ${dir}/summary.json wake_length ${arg_WAKE})
     set_tests_properties(${name}_wakeLength PROPERTIES LABELS "validation" FIXTURES_REQUIRED ${name})
   endif()
 endfunction()
@@ -51,5 +51,5 @@ pibm_cylinder_test(validation_cylinderRe40 KEYS ${fpoCi} flow.Re=40 numerics.end
 # applies); slip below 5 % of the tip speed.
 set(dir ${CMAKE_CURRENT_BINARY_DIR}/impeller)
 add_test(NAME validation_impellerBox
-         COMMAND bash -c "rm -rf '${dir}' && ${PIBM_MPIEXEC} ${PIBM_MPIEXEC_FLAGS_STRING} -n 2 '${fpo}' '${fpoScene}' obstacle.shape=impeller flow.Re=50 numerics.resolution=12 numerics.latticeVelocity=0.05 domain.width=2.5 numerics.endTime=9.5 output.diagnosticsEvery=0.1 output.dir='${dir}' && bash '${CMAKE_CURRENT_SOURCE_DIR}/checkSummary.sh' '${dir}/summary.json' torque_z -1e9 0 slip_residual 0 0.05 && grep -q '\"stable\": *true' '${dir}/summary.json'")
+         COMMAND bash -c "rm -rf '${dir}' && ${PIBM_MPIEXEC} ${PIBM_MPIEXEC_FLAGS_STRING} -n 2 '${fpo}' '${fpoScene}' obstacle.shape=impeller flow.Re=50 numerics.resolution=12 numerics.latticeVelocity=0.05 domain.width=2.5 numerics.endTime=9.5 output.diagnosticsEvery=0.1 output.dir='${dir}' && bash '${PROJECT_SOURCE_DIR}/tests/tools/checkSummary.sh' '${dir}/summary.json' torque_z -1e9 0 slip_residual 0 0.05 && grep -q '\"stable\": *true' '${dir}/summary.json'")
 set_tests_properties(validation_impellerBox PROPERTIES PROCESSORS 2 TIMEOUT 600 LABELS "validation;np2")
