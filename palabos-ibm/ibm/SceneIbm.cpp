@@ -22,6 +22,20 @@ IbmParameters ibmParametersFromScene(const Scene& scene) {
     p.kernel = DeltaKernel(parseKernelKind(scene.string("ibm.kernel")));
     p.scheme = parseForcingScheme(scene.string("ibm.forcing"));
     p.warmStart = scene.boolean("ibm.warmStart");
+    // Palabos 1.5's Guo-forced Smagorinsky dynamics builds its equilibrium without the half-force shift that
+    // the Guo velocity model of the iterations assumes: the forcing converges to a wrong flow (plate
+    // drag 5.5x the BGK value, docs/ibm.md). Refused rather than run wrong.
+    if (p.scheme == ForcingScheme::Guo) {
+        for (const auto& [key, value] : scene.values()) {
+            if (key == "fluid.les" && scene.boolean("fluid.les")) {
+                throw scene.error(
+                    "ibm.forcing",
+                    "Guo forcing with fluid.les = true: Palabos 1.5's Guo-forced Smagorinsky dynamics "
+                    "is inconsistent with the immersed boundary's velocity model",
+                    "ibm.forcing = direct with fluid.les = true");
+            }
+        }
+    }
     return p;
 }
 

@@ -53,3 +53,10 @@ set(dir ${CMAKE_CURRENT_BINARY_DIR}/impeller)
 add_test(NAME validation_impellerBox
          COMMAND bash -c "rm -rf '${dir}' && ${PIBM_MPIEXEC} ${PIBM_MPIEXEC_FLAGS_STRING} -n 2 '${fpo}' '${fpoScene}' obstacle.shape=impeller flow.Re=50 numerics.resolution=12 numerics.latticeVelocity=0.05 domain.width=2.5 numerics.endTime=9.5 output.diagnosticsEvery=0.1 output.dir='${dir}' && bash '${PROJECT_SOURCE_DIR}/tests/tools/checkSummary.sh' '${dir}/summary.json' torque_z -1e9 0 slip_residual 0 0.05 && grep -q '\"stable\": *true' '${dir}/summary.json'")
 set_tests_properties(validation_impellerBox PROPERTIES PROCESSORS 2 TIMEOUT 600 LABELS "validation;np2")
+
+# Guo forcing with Smagorinsky LES is refused before anything is written (Palabos 1.5's Guo Smagorinsky
+# dynamics is inconsistent with the IBM's velocity model; docs/ibm.md).
+add_test(NAME badInput_guoForcingWithLes
+         COMMAND bash ${PROJECT_SOURCE_DIR}/tests/mpi/badInput.sh ${fpo} ${CMAKE_CURRENT_BINARY_DIR}/badGuoLes
+                 "ibm.forcing.*Guo forcing with fluid.les = true" @${fpoScene} fluid.les=true)
+set_tests_properties(badInput_guoForcingWithLes PROPERTIES TIMEOUT 60)
