@@ -36,6 +36,16 @@ std::string toString(Face face) {
     return names[static_cast<int>(face)];
 }
 
+DomainBoundaries DomainBoundaries::channel(FaceCondition lateral, double inflowSpeed, bool periodicSpan) {
+    DomainBoundaries b;
+    b[Face::XMin] = FaceCondition::Velocity;
+    b[Face::XMax] = FaceCondition::Outflow;
+    for (Face f : {Face::YMin, Face::YMax, Face::ZMin, Face::ZMax}) b[f] = lateral;
+    if (periodicSpan) b[Face::ZMin] = b[Face::ZMax] = FaceCondition::Periodic;
+    b.inflowVelocity = {inflowSpeed, 0.0, 0.0};
+    return b;
+}
+
 std::string DomainBoundaries::inconsistency() const {
     for (int axis = 0; axis < 3; ++axis) {
         const bool low = faces[2 * axis] == FaceCondition::Periodic;

@@ -29,6 +29,10 @@ struct DomainBoundaries {
                                        FaceCondition::Periodic, FaceCondition::Periodic};
     std::array<double, 3> inflowVelocity{0.0, 0.0, 0.0};  // lattice units, for FaceCondition::Velocity
 
+    // A stream along +x: imposed inflow (speed, lattice units) on xMin, outflow on xMax, `lateral` on the
+    // y and z faces; z periodic instead when periodicSpan (a quasi-2D body across a thin span).
+    static DomainBoundaries channel(FaceCondition lateral, double inflowSpeed, bool periodicSpan);
+
     FaceCondition operator[](Face face) const { return faces[static_cast<int>(face)]; }
     FaceCondition& operator[](Face face) { return faces[static_cast<int>(face)]; }
     // A face pair is periodic only if both faces say so; returns a message when only one does.

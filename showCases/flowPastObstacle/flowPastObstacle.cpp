@@ -233,13 +233,8 @@ int run(int argc, char** argv) {
     context.recordUnits(units);
 
     std::unique_ptr<Fluid> fluid = makeFluid(model, nx, ny, nz);
-    DomainBoundaries boundaries;
-    boundaries[Face::XMin] = FaceCondition::Velocity;
-    boundaries[Face::XMax] = FaceCondition::Outflow;
-    const FaceCondition lateral = parseFaceCondition(scene.string("domain.lateral"));
-    for (Face f : {Face::YMin, Face::YMax, Face::ZMin, Face::ZMax}) boundaries[f] = lateral;
-    if (cylinder) boundaries[Face::ZMin] = boundaries[Face::ZMax] = FaceCondition::Periodic;
-    boundaries.inflowVelocity = {uLattice, 0.0, 0.0};
+    const DomainBoundaries boundaries =
+        DomainBoundaries::channel(parseFaceCondition(scene.string("domain.lateral")), uLattice, cylinder);
     fluid->setBoundaries(boundaries);
     const double kick = scene.real("flow.perturbation") * uLattice;
     fluid->initialize([&](plb::plint x, plb::plint y, plb::plint, double& rho, Vec3& u) {

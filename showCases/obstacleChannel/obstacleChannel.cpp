@@ -121,15 +121,8 @@ int run(int argc, char** argv) {
     context.recordUnits(units);
 
     std::unique_ptr<Fluid> fluid = makeFluid(model, nx, ny, nz);
-    DomainBoundaries boundaries;
-    boundaries[Face::XMin] = FaceCondition::Velocity;
-    boundaries[Face::XMax] = FaceCondition::Outflow;
-    const FaceCondition lateral = parseFaceCondition(scene.string("domain.lateral"));
-    for (Face f : {Face::YMin, Face::YMax, Face::ZMin, Face::ZMax}) boundaries[f] = lateral;
-    if (shape == "cylinder" && lateral != FaceCondition::Periodic) {
-        boundaries[Face::ZMin] = boundaries[Face::ZMax] = FaceCondition::Periodic;  // quasi-2D span
-    }
-    boundaries.inflowVelocity = {units.latticeVelocity(), 0.0, 0.0};
+    const DomainBoundaries boundaries = DomainBoundaries::channel(
+        parseFaceCondition(scene.string("domain.lateral")), units.latticeVelocity(), shape == "cylinder");
     fluid->setBoundaries(boundaries);
     int ranks = 1;
     MPI_Comm_size(MPI_COMM_WORLD, &ranks);
