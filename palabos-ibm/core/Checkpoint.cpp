@@ -131,7 +131,16 @@ std::string CheckpointStore::resolve(const std::string& spec, const Scene& scene
 }
 
 Json CheckpointStore::readState(const std::string& checkpointDir) {
-    return Json::parse(readText(fs::path(checkpointDir) / "state.json"));
+    return readJson(checkpointDir, "state.json");
+}
+
+Json CheckpointStore::readJson(const std::string& checkpointDir, const std::string& file) {
+    const fs::path path = fs::path(checkpointDir) / file;
+    try {
+        return Json::parse(readText(path));
+    } catch (const std::runtime_error& e) {
+        throw std::runtime_error(path.string() + ": " + e.what());
+    }
 }
 
 }  // namespace pibm

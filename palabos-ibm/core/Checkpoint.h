@@ -46,6 +46,8 @@ public:
     // The folder of `spec` ("latest" or a path); a SceneError on key checkpoint.restart if none.
     std::string resolve(const std::string& spec, const Scene& scene) const;
     static Json readState(const std::string& checkpointDir);
+    // Another JSON file of the checkpoint's payload; std::runtime_error naming it when absent or malformed.
+    static Json readJson(const std::string& checkpointDir, const std::string& file);
 
     const std::string& root() const { return root_; }
 

@@ -178,14 +178,15 @@ std::string RunContext::restartCheckpoint() const {
     if (state.contains("parameters")) {
         const Json& saved = state.at("parameters");
         for (const auto& [key, value] : scene_.values()) {
-            const bool free = key == "numerics.endTime" || key.rfind("output.", 0) == 0 ||
-                              key.rfind("checkpoint.", 0) == 0 || key.rfind("watch.", 0) == 0;
+            const bool free = key == "numerics.endTime" || key == "fluid.blocks" ||
+                              key.rfind("output.", 0) == 0 || key.rfind("checkpoint.", 0) == 0 ||
+                              key.rfind("watch.", 0) == 0;
             if (free || !saved.contains(key)) continue;
             if (saved.at(key).asString() != value) {
                 throw scene_.error(
                     key,
                     "differs from the checkpoint's value '" + saved.at(key).asString() + "' (" + dir + ")",
-                    "the scene of the checkpointed run: only numerics.endTime, output.*, "
+                    "the scene of the checkpointed run: only numerics.endTime, fluid.blocks, output.*, "
                     "checkpoint.* and watch.* may change on restart");
             }
         }

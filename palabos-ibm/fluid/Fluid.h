@@ -67,6 +67,8 @@ public:
     virtual plb::Box3D domain() const = 0;  // [0, nx-1] x [0, ny-1] x [0, nz-1]
     long cellCount() const;
     virtual const plb::MultiBlockManagement3D& management() const = 0;
+    // The block decomposition, e.g. "2 blocks: x 0-50 y 0-20 z 0-20 | x 0-50 y 21-40 z 0-20".
+    std::string describeBlocks() const;
 
     // Set-up, before initialize().
     virtual void setBoundaries(const DomainBoundaries& boundaries) = 0;

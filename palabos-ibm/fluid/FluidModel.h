@@ -19,6 +19,9 @@ struct FluidModel {
     // (gravity, an immersed boundary). Otherwise the plain descriptor and dynamics, which are faster.
     bool forced = false;
     std::array<double, 3> bodyForce{0.0, 0.0, 0.0};  // constant force density (lattice units), if forced
+    // Blocks along x, y, z of the lattice's regular decomposition, one per MPI rank (their product is the
+    // number of ranks); {0, 0, 0}: Palabos' default split. The answer does not depend on it.
+    std::array<int, 3> blocks{0, 0, 0};
 
     // e.g. "D3Q27 Guo-forced Smagorinsky BGK (c_s = 0.12)"
     std::string describe() const;

@@ -72,10 +72,27 @@ plb::Dynamics<double, Descriptor>* PalabosFluid<Descriptor>::makeBulkDynamics() 
     }
 }
 
+namespace detail {
+
+// Palabos' default decomposition, or `blocks` regular blocks (one per rank) when given.
+inline plb::MultiBlockManagement3D latticeManagement(plb::plint nx, plb::plint ny, plb::plint nz,
+                                                     const std::array<int, 3>& blocks) {
+    constexpr plb::plint envelope = 1;  // what MultiBlockLattice3D(nx, ny, nz, ...) uses
+    if (blocks[0] == 0) return plb::defaultMultiBlockPolicy3D().getMultiBlockManagement(nx, ny, nz, envelope);
+    return plb::MultiBlockManagement3D(
+        plb::createRegularDistribution3D(nx, ny, nz, blocks[0], blocks[1], blocks[2]),
+        plb::defaultMultiBlockPolicy3D().getThreadAttribution(), envelope);
+}
+
+}  // namespace detail
+
 template <template <typename U> class Descriptor>
 PalabosFluid<Descriptor>::PalabosFluid(const FluidModel& model, plb::plint nx, plb::plint ny, plb::plint nz)
     : model_(model),
-      lattice_(nx, ny, nz, makeBulkDynamics()),
+      lattice_(detail::latticeManagement(nx, ny, nz, model.blocks),
+               plb::defaultMultiBlockPolicy3D().getBlockCommunicator(),
+               plb::defaultMultiBlockPolicy3D().getCombinedStatistics(),
+               plb::defaultMultiBlockPolicy3D().getMultiCellAccess<double, Descriptor>(), makeBulkDynamics()),
       boundaryCondition_(plb::createLocalBoundaryCondition3D<double, Descriptor>()) {
     lattice_.periodicity().toggleAll(true);
     if constexpr (Descriptor<double>::ExternalField::sizeOfForce > 0) {

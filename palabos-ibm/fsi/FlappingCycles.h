@@ -10,9 +10,9 @@
 namespace pibm {
 
 struct FlappingCycles {
-    int cycles = 0;          // full cycles measured (0 or 1: not enough to trust a period)
-    double period = 0.0;     // NaN when cycles < 1
-    double peakToPeak = 0.0; // max - min of each full cycle, averaged
+    int cycles = 0;                 // full cycles measured (0 or 1: not enough to trust a period)
+    double period = 0.0;            // NaN when cycles < 1
+    double peakToPeak = 0.0;        // max - min of each full cycle, averaged
     double start = 0.0, end = 0.0;  // the window
 };
 

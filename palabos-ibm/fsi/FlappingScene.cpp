@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -19,9 +20,11 @@
 #include "palabos-ibm/fsi/SurfaceVtk.h"
 #include "palabos-ibm/ibm/ImmersedBoundary.h"
 #include "palabos-ibm/ibm/SceneIbm.h"
+#include "palabos-ibm/io/AtomicFile.h"
 #include "palabos-ibm/io/CsvSeries.h"
 #include "palabos-ibm/io/FieldWriter.h"
 #include "palabos-ibm/io/MainRank.h"
+#include "palabos-ibm/io/StateArchive.h"
 #include "palabos-ibm/scene/Scene.h"
 #include "palabos-ibm/scene/SceneSchema.h"
 #include "palabos-ibm/solid/SolidScaling.h"
@@ -62,6 +65,7 @@ SceneSchema flappingSchema(const FlappingSetup& setup) {
     declareFluid(schema, "D3Q27");
     declareIbm(schema, /*warmStartByDefault=*/false);
     declareWatch(schema);
+    declareCheckpoint(schema);
     schema.real("flow.Fr")
         .atLeast(0)
         .byDefault(setup.froude)
@@ -201,6 +205,7 @@ int runFlappingScene(int argc, char** argv, const FlappingSetup& setup) {
     const long fieldsEvery = fieldsEveryTime > 0.0 ? stepsFor(fieldsEveryTime, units) : 0;
     const WatchLimits watch = watchFromScene(scene);
     const FluidModel model = fluidModelFromScene(scene, units, ibmParameters.scheme == ForcingScheme::Guo);
+    const std::string restart = context.restartCheckpoint();  // validated before anything is written
 
     if (!dryRun) context.openOutput();
     for (const std::string& w : warnings) context.log().warn(w);
@@ -224,6 +229,7 @@ int runFlappingScene(int argc, char** argv, const FlappingSetup& setup) {
     const double dtStar = units.dtStar();
 
     context.summary()["domain_cells"] = Json(fluid->cellCount());
+    context.summary()["blocks"] = fluid->describeBlocks();
     context.summary()["markers"] = Json(coupling.markerCount());
     context.summary()["ibm"] = Json(ibmParameters.describe());
     context.summary()["coupling"] = Json(coupling.describe());
@@ -261,19 +267,46 @@ int runFlappingScene(int argc, char** argv, const FlappingSetup& setup) {
                 throw Divergence("solid update", NAN, step, "the " + p, e.what());
             }
         });
+    // A restart: the state the checkpoint saved (fluid, structures with the marker forces, probe series,
+    // field list), so that the run continues bit for bit; the series files continue where they stopped.
+    const std::vector<std::string> seriesFiles{"trailing_edge.csv", "forces.csv", "structure.csv"};
+    std::vector<double> times, edgeY, drag, lift;  // every probe sample so far
+    double maxStrain = 0.0;
+    std::vector<XdmfStep> fieldSteps;
+    long firstStep = 1;
+    if (!restart.empty() && !dryRun) {
+        fluid->load(restart + "/fluid.dat");
+        StateReader state(restart + "/state.bin");
+        coupling.load(state);
+        times = state.get("probes.t");
+        edgeY = state.get("probes.edgeY");
+        drag = state.get("probes.drag");
+        lift = state.get("probes.lift");
+        maxStrain = state.getValue("probes.maxStrain");
+        state.finish();
+        fieldSteps = xdmfStepsFromJson(CheckpointStore::readJson(restart, "fields.json"));
+        firstStep = static_cast<long>(CheckpointStore::readState(restart).at("step").asNumber()) + 1;
+        onMainRankThenShare([&] {
+            for (const std::string& file : seriesFiles)
+                std::filesystem::copy_file(restart + "/" + file, context.outputPath(file),
+                                           std::filesystem::copy_options::overwrite_existing);
+        });
+        context.summary()["restarted_from"] = restart;
+        context.log().info("restarting from " + restart + " at step " + std::to_string(firstStep));
+    }
     std::unique_ptr<CsvSeries> edgeSeries, forceSeries, structureSeries;
     if (!dryRun) {
-        edgeSeries = std::make_unique<CsvSeries>(context.outputPath("trailing_edge.csv"),
-                                                 std::vector<std::string>{"t", "x", "y", "z"});
-        forceSeries = std::make_unique<CsvSeries>(context.outputPath("forces.csv"),
-                                                  std::vector<std::string>{"t", "C_D", "C_L", "C_Z"});
+        const auto mode = restart.empty() ? CsvSeries::Mode::Create : CsvSeries::Mode::Continue;
+        edgeSeries = std::make_unique<CsvSeries>(context.outputPath(seriesFiles[0]),
+                                                 std::vector<std::string>{"t", "x", "y", "z"}, mode);
+        forceSeries = std::make_unique<CsvSeries>(context.outputPath(seriesFiles[1]),
+                                                  std::vector<std::string>{"t", "C_D", "C_L", "C_Z"}, mode);
         structureSeries = std::make_unique<CsvSeries>(
-            context.outputPath("structure.csv"),
+            context.outputPath(seriesFiles[2]),
             std::vector<std::string>{"t", "strain_min", "strain_max", "speed_max", "newton_iterations",
-                                     "kinetic_energy", "elastic_energy"});
+                                     "kinetic_energy", "elastic_energy"},
+            mode);
     }
-    std::vector<double> times, edgeY, settledDrag, settledLift;
-    double maxStrain = 0.0;
     pipeline.add(
         "probes", "trailing edge, C_D, C_L, strain -> trailing_edge.csv, forces.csv, structure.csv",
         [&](long step) {
@@ -293,10 +326,8 @@ int runFlappingScene(int argc, char** argv, const FlappingSetup& setup) {
                                          structure.kineticEnergy(), structure.elasticEnergy()});
             times.push_back(t);
             edgeY.push_back(x[1]);
-            if (t >= settledFrom) {
-                settledDrag.push_back(f[0]);
-                settledLift.push_back(f[1]);
-            }
+            drag.push_back(f[0]);
+            lift.push_back(f[1]);
         },
         probeEvery);
     std::unique_ptr<FieldWriter> fields;
@@ -304,10 +335,12 @@ int runFlappingScene(int argc, char** argv, const FlappingSetup& setup) {
         pipeline.add(
             "fields", "velocity, vorticity, Q -> fields.xmf; " + p + " -> " + p + "_*.vtk",
             [&](long step) {
-                if (!fields)
+                if (!fields) {
                     fields = std::make_unique<FieldWriter>(
                         context.outputDir(), "fields", units.dx(),
                         std::array<double, 3>{-box.back, -box.side, setup.sheet ? -box.span : 0.0});
+                    fields->restoreSteps(fieldSteps);
+                }
                 const double t = static_cast<double>(step) * dtStar;
                 FluidFields f = fluid->computeFields(units.fieldScales());
                 fields->beginStep(step, t);
@@ -321,12 +354,37 @@ int runFlappingScene(int argc, char** argv, const FlappingSetup& setup) {
             },
             fieldsEvery);
     }
+    context.enableCheckpoints(checkpointFromScene(scene), [&](const std::string& dir) {
+        fluid->save(dir + "/fluid.dat");
+        StateWriter state;  // filled alike on every rank (the marker forces are gathered)
+        coupling.save(state);
+        state.put("probes.t", times);
+        state.put("probes.edgeY", edgeY);
+        state.put("probes.drag", drag);
+        state.put("probes.lift", lift);
+        state.put("probes.maxStrain", maxStrain);
+        for (CsvSeries* series : {edgeSeries.get(), forceSeries.get(), structureSeries.get()})
+            if (series) series->flush();
+        onMainRankThenShare([&] {
+            state.save(dir + "/state.bin");
+            writeFileAtomically(dir + "/fields.json",
+                                xdmfStepsToJson(fields ? fields->steps() : fieldSteps).dump(1) + "\n");
+            for (const std::string& file : seriesFiles)
+                std::filesystem::copy_file(context.outputPath(file), dir + "/" + file);
+        });
+    });
     if (dryRun) {
         context.log().info(pipeline.listing());
         return 0;
     }
-    context.runLoop(1, lastStep, units.dt(), static_cast<double>(fluid->cellCount()));
+    context.runLoop(firstStep, lastStep, units.dt(), static_cast<double>(fluid->cellCount()));
 
+    std::vector<double> settledDrag, settledLift;
+    for (std::size_t i = 0; i < times.size(); ++i)
+        if (times[i] >= settledFrom) {
+            settledDrag.push_back(drag[i]);
+            settledLift.push_back(lift[i]);
+        }
     const FlappingCycles cycles = lastFullCycles(times, edgeY, settledFrom);
     const bool enough = cycles.cycles >= 2;
     double liftLo = 0.0, liftHi = 0.0;

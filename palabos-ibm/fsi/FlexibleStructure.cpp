@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 #include "palabos-ibm/fsi/FlexibleStructure.h"
 
+#include "palabos-ibm/io/StateArchive.h"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -88,6 +90,27 @@ void FlexibleStructure::step(double dt, const Eigen::Matrix3Xd& fluidForcePerAre
         solver_->setExternalForce(fluidForcePerArea);
     }
     solver_->step(dt);
+}
+
+void FlexibleStructure::save(StateWriter& out, const std::string& prefix) const {
+    solver_->save(out, prefix + ".solid");
+    out.put(prefix + ".lastFluidForce", lastFluidForce_.data(), 3);
+    out.putInteger(prefix + ".previousVelocities", previousVelocities_.cols());
+    out.put(prefix + ".previousVelocities", previousVelocities_.data(),
+            static_cast<std::size_t>(previousVelocities_.size()));
+}
+
+void FlexibleStructure::load(StateReader& in, const std::string& prefix) {
+    solver_->load(in, prefix + ".solid");
+    in.get(prefix + ".lastFluidForce", lastFluidForce_.data(), 3);
+    const long columns = in.getInteger(prefix + ".previousVelocities");
+    if (columns != 0 && columns != pointCount())
+        throw std::runtime_error("state archive " + in.path() + ": " + prefix + " has " +
+                                 std::to_string(columns) + " points, expected " +
+                                 std::to_string(pointCount()));
+    previousVelocities_.resize(3, columns);
+    in.get(prefix + ".previousVelocities", previousVelocities_.data(),
+           static_cast<std::size_t>(previousVelocities_.size()));
 }
 
 std::pair<double, double> FlexibleStructure::strainRange() const {

@@ -11,6 +11,7 @@
 
 #include <Eigen/Core>
 #include <memory>
+#include <string>
 #include <utility>
 
 #include "palabos-ibm/fsi/StructureSpec.h"
@@ -18,6 +19,8 @@
 namespace pibm {
 
 class SolidSolver;
+class StateReader;
+class StateWriter;
 
 class FlexibleStructure {
 public:
@@ -62,6 +65,11 @@ public:
     // The part of one vector per point that is normal to the structure there: along a sheet's normal, or
     // in the plane normal to a filament's tangent (central differences of the positions).
     Eigen::Matrix3Xd normalComponents(const Eigen::Matrix3Xd& vectors) const;
+
+    // Checkpoints: the solver's whole state and the coupling's memory (last force, V^{n-1}), under
+    // sections named `prefix`.*; a restored structure continues bit for bit.
+    void save(StateWriter& out, const std::string& prefix) const;
+    void load(StateReader& in, const std::string& prefix);
 
 private:
     StructureSpec spec_;

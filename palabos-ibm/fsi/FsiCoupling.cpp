@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 #include "palabos-ibm/fsi/FsiCoupling.h"
 
+#include "palabos-ibm/io/StateArchive.h"
+
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -98,6 +100,10 @@ std::array<double, 3> FsiCoupling::latticePosition(int s, int k) const {
 }
 
 void FsiCoupling::placeMarkers() {
+    ib_.setMarkers(currentMarkers());
+}
+
+std::vector<Marker> FsiCoupling::currentMarkers() const {
     std::vector<Marker> markers;
     markers.reserve(static_cast<std::size_t>(markerCount()));
     const double n = frame_.cellsPerLength, u = frame_.latticeVelocity;
@@ -123,7 +129,37 @@ void FsiCoupling::placeMarkers() {
             }
         }
     }
-    ib_.setMarkers(std::move(markers));
+    return markers;
+}
+
+void FsiCoupling::save(StateWriter& out) const {
+    out.put("coupling.time", time_);
+    out.putInteger("coupling.structures", static_cast<long>(structures_.size()));
+    for (std::size_t s = 0; s < structures_.size(); ++s)
+        structures_[s].save(out, "structure" + std::to_string(s));
+    const std::vector<Vec3> g = ib_.field().gatherForces();
+    out.putInteger("coupling.markers", static_cast<long>(g.size()));
+    out.put("coupling.markerForces", g.empty() ? nullptr : g.front().data(), 3 * g.size());
+}
+
+void FsiCoupling::load(StateReader& in) {
+    time_ = in.getValue("coupling.time");
+    const long count = in.getInteger("coupling.structures");
+    if (count != static_cast<long>(structures_.size()))
+        throw std::runtime_error("state archive " + in.path() + ": " + std::to_string(count) +
+                                 " structures, the scene has " + std::to_string(structures_.size()));
+    for (std::size_t s = 0; s < structures_.size(); ++s)
+        structures_[s].load(in, "structure" + std::to_string(s));
+    const long saved = in.getInteger("coupling.markers");
+    std::vector<Marker> markers = currentMarkers();
+    if (saved == 0) return;  // saved before the first forcing: the next step places the markers
+    if (saved != static_cast<long>(markers.size()))
+        throw std::runtime_error("state archive " + in.path() + ": " + std::to_string(saved) +
+                                 " markers, the scene has " + std::to_string(markers.size()));
+    std::vector<Vec3> g(markers.size());
+    in.get("coupling.markerForces", g.front().data(), 3 * g.size());
+    for (std::size_t k = 0; k < markers.size(); ++k) markers[k].force = g[k];
+    ib_.restoreMarkers(std::move(markers));
 }
 
 void FsiCoupling::updateStructures() {

@@ -45,6 +45,9 @@
 namespace pibm {
 
 class ImmersedBoundary;
+struct Marker;
+class StateReader;
+class StateWriter;
 
 enum class CouplingScheme { Staggered, AddedMass };
 CouplingScheme parseCouplingScheme(const std::string& name);  // staggered|addedMass; std::invalid_argument
@@ -90,6 +93,12 @@ public:
     // Collective. The reaction of the last forcing, per unit area, steps every structure by dt*.
     void updateStructures();
 
+    // Checkpoints. save: collective (gathers the marker forces), every rank fills `out` alike. load: after
+    // the same add() calls as the saved run, on every rank; restores the structures, the coupling's time and
+    // the markers with their forces, so that the next step continues bit for bit.
+    void save(StateWriter& out) const;
+    void load(StateReader& in);
+
     long markerCount() const;              // over all structures and span layers
     double time() const { return time_; }  // L/U, advanced by updateStructures()
     // Lattice position of point k of structure s.
@@ -98,6 +107,7 @@ public:
 private:
     static bool actsAsSheet(const StructureSpec& spec);  // a sheet, or a filament extruded across a span
     static int layers(const StructureSpec& spec);        // marker copies across the span (1: none)
+    std::vector<Marker> currentMarkers() const;          // from the structures' positions and velocities
 
     ImmersedBoundary& ib_;
     LatticeFrame frame_;

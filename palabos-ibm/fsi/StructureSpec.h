@@ -13,9 +13,9 @@ namespace pibm {
 
 struct StructureSpec {
     std::string name = "structure";
-    int ni = 2;            // Lagrangian points along e1
-    int nj = 1;            // along e2 (1: a filament)
-    double spacing = 1.0;  // ds, material spacing of the points, in L
+    int ni = 2;                                   // Lagrangian points along e1
+    int nj = 1;                                   // along e2 (1: a filament)
+    double spacing = 1.0;                         // ds, material spacing of the points, in L
     std::array<double, 3> origin{0.0, 0.0, 0.0};  // point (0, 0), in L in the coupling's solid frame
     std::array<double, 3> e1{1.0, 0.0, 0.0};      // orthonormalised by the grid
     std::array<double, 3> e2{0.0, 1.0, 0.0};
@@ -31,8 +31,8 @@ struct StructureSpec {
     // periodic z span (z = frame origin + 0 .. spanLayers - 1). It is then a sheet uniform in z: forces per
     // unit length and span (rho_f U^2), its drho per unit area. 0: a filament in 3D flow, or a sheet.
     int spanLayers = 0;
-    bool explicitScheme = false;  // the paper's explicit solid scheme instead of the implicit midpoint
-    double theta = 0.5;           // implicit only
+    bool explicitScheme = false;    // the paper's explicit solid scheme instead of the implicit midpoint
+    double theta = 0.5;             // implicit only
     double newtonTolerance = 1e-9;  // implicit: on max |dX| / ds
     int maxNewtonIterations = 100;  // implicit (the chord Newton may need many near buckling)
 };

@@ -15,7 +15,8 @@ void writeSurfaceVtk(const std::string& path, const Eigen::Matrix3Xd& points, in
     out << "# vtk DataFile Version 3.0\nflexible structure\nASCII\nDATASET STRUCTURED_GRID\n";
     out << "FIELD FieldData 1\nTIME 1 1 double\n" << time << "\n";
     out << "DIMENSIONS " << ni << ' ' << nj << " 1\nPOINTS " << points.cols() << " double\n";
-    for (long k = 0; k < points.cols(); ++k) out << points(0, k) << ' ' << points(1, k) << ' ' << points(2, k) << '\n';
+    for (long k = 0; k < points.cols(); ++k)
+        out << points(0, k) << ' ' << points(1, k) << ' ' << points(2, k) << '\n';
     if (!out) throw std::runtime_error("cannot write " + path);
 }
 

@@ -40,6 +40,11 @@ void ImmersedBoundary::setMarkers(std::vector<Marker> markers) {
     spreadCurrent_ = false;
 }
 
+void ImmersedBoundary::restoreMarkers(std::vector<Marker> markers) {
+    field_.setMarkers(std::move(markers));
+    spreadCurrent_ = false;
+}
+
 void ImmersedBoundary::applyForcing() {
     if (field_.markers().empty()) return;
     const double c = velocityGain();

@@ -61,6 +61,9 @@ public:
     // a warm start, a list of the same markers (same ids, in the same order) takes over their forces.
     void setMarkers(std::vector<Marker> markers);
     const std::vector<Marker>& markers() const { return field_.markers(); }
+    // Collective. A restart: the markers as a checkpoint saved them, forces included (always taken from
+    // the list, also under a warm start), as if the saved run's last step had just placed them.
+    void restoreMarkers(std::vector<Marker> markers);
 
     // Collective: the forcing of one step, after collide-and-stream.
     void applyForcing();

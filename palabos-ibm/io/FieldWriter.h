@@ -44,6 +44,8 @@ public:
     std::string stepFilePath(long iteration) const;  // <dir>/<baseName>_<iteration, 8 digits>.h5
     std::string xdmfPath() const;                    // <dir>/<baseName>.xmf
     const std::vector<XdmfStep>& steps() const { return steps_; }
+    // A restart: the steps an earlier run wrote (from its checkpoint), so that the .xmf keeps listing them.
+    void restoreSteps(std::vector<XdmfStep> steps) { steps_ = std::move(steps); }
 
 private:
     struct OpenStep;  // the open HDF5 file and what was written to it

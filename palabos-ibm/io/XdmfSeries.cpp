@@ -95,4 +95,52 @@ std::string xdmfTemporalCollection(const std::string& collectionName, const std:
     return out.str();
 }
 
+Json xdmfStepsToJson(const std::vector<XdmfStep>& steps) {
+    Json list = Json::array();
+    for (const XdmfStep& step : steps) {
+        Json item = Json::object();
+        item["iteration"] = step.iteration;
+        item["time"] = step.time;
+        item["h5File"] = step.h5File;
+        for (int a = 0; a < 3; ++a) {
+            item["size"].push_back(step.size[static_cast<std::size_t>(a)]);
+            item["origin"].push_back(step.origin[static_cast<std::size_t>(a)]);
+        }
+        item["dx"] = step.dx;
+        item["attributes"] = Json::array();
+        for (const XdmfAttribute& attribute : step.attributes) {
+            Json entry = Json::object();
+            entry["name"] = attribute.name;
+            entry["components"] = attribute.components;
+            item["attributes"].push_back(entry);
+        }
+        list.push_back(item);
+    }
+    return list;
+}
+
+std::vector<XdmfStep> xdmfStepsFromJson(const Json& json) {
+    std::vector<XdmfStep> steps;
+    try {
+        for (const Json& item : json.items()) {
+            XdmfStep step;
+            step.iteration = static_cast<long>(item.at("iteration").asNumber());
+            step.time = item.at("time").asNumber();
+            step.h5File = item.at("h5File").asString();
+            for (std::size_t a = 0; a < 3; ++a) {
+                step.size[a] = static_cast<long>(item.at("size").at(a).asNumber());
+                step.origin[a] = item.at("origin").at(a).asNumber();
+            }
+            step.dx = item.at("dx").asNumber();
+            for (const Json& entry : item.at("attributes").items())
+                step.attributes.push_back(
+                    {entry.at("name").asString(), static_cast<int>(entry.at("components").asNumber())});
+            steps.push_back(std::move(step));
+        }
+    } catch (const std::out_of_range& e) {
+        throw std::runtime_error(std::string("malformed XDMF step list: ") + e.what());
+    }
+    return steps;
+}
+
 }  // namespace pibm

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "palabos-ibm/io/Json.h"
+
 namespace pibm {
 
 struct XdmfAttribute {
@@ -26,6 +28,11 @@ struct XdmfStep {
 
 // One <Grid GridType="Uniform"> per step with a 3DCoRectMesh topology (Dimensions "nz ny nx") and
 // ORIGIN_DXDYDZ geometry (values in z, y, x order, as XDMF lists them for this mesh).
+// The steps as JSON and back (checkpoints keep the series so far); fromJson throws std::runtime_error
+// on a malformed list.
+Json xdmfStepsToJson(const std::vector<XdmfStep>& steps);
+std::vector<XdmfStep> xdmfStepsFromJson(const Json& json);
+
 std::string xdmfTemporalCollection(const std::string& collectionName, const std::vector<XdmfStep>& steps);
 
 }  // namespace pibm

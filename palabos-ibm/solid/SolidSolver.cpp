@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 #include "palabos-ibm/solid/SolidSolver.h"
 
+#include "palabos-ibm/io/StateArchive.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -143,6 +145,7 @@ void SolidSolver::stepImplicit(double dt) {
         // while the iteration contracts by at least 4 per iteration; refreshed otherwise.
         if (!factorized_ || c != factorizedScale_ || refreshJacobian) {
             assembleJacobian(y, c);
+            factorizationPoint_ = y;
             linearSolver_.factorize(jacobian_);
             factorized_ = true;
             factorizedScale_ = c;
@@ -212,6 +215,45 @@ void SolidSolver::assembleJacobian(const Points& y, double c) {
             const int u = dof_[static_cast<std::size_t>(3 * k + d)];
             if (u >= 0) values[massSlot_[static_cast<std::size_t>(u)]] += parameters_.density * weight_[k];
         }
+}
+
+void SolidSolver::save(StateWriter& out, const std::string& prefix) const {
+    auto put = [&](const char* name, const Points& p) {
+        out.put(prefix + "." + name, p.data(), static_cast<std::size_t>(p.size()));
+    };
+    put("x", x_);
+    put("v", v_);
+    put("externalForce", externalForce_);
+    out.put(prefix + ".time", time_);
+    out.putInteger(prefix + ".lastNewtonIterations", lastNewtonIterations_);
+    out.putInteger(prefix + ".totalNewtonIterations", totalNewtonIterations_);
+    out.putInteger(prefix + ".factorizations", factorizations_);
+    out.putInteger(prefix + ".factorized", factorized_ ? 1 : 0);
+    out.put(prefix + ".factorizedScale", factorizedScale_);
+    if (factorized_) put("factorizationPoint", factorizationPoint_);
+}
+
+void SolidSolver::load(StateReader& in, const std::string& prefix) {
+    const auto n = static_cast<std::size_t>(3 * grid_.size());
+    auto get = [&](const char* name, Points& p) {
+        p.resize(3, grid_.size());
+        in.get(prefix + "." + name, p.data(), n);
+    };
+    get("x", x_);
+    get("v", v_);
+    get("externalForce", externalForce_);
+    time_ = in.getValue(prefix + ".time");
+    lastNewtonIterations_ = static_cast<int>(in.getInteger(prefix + ".lastNewtonIterations"));
+    totalNewtonIterations_ = in.getInteger(prefix + ".totalNewtonIterations");
+    factorizations_ = in.getInteger(prefix + ".factorizations");
+    factorized_ = in.getInteger(prefix + ".factorized") != 0;
+    factorizedScale_ = in.getValue(prefix + ".factorizedScale");
+    if (factorized_) {
+        // The same matrix from the same point: the chord-Newton iterations continue unchanged.
+        get("factorizationPoint", factorizationPoint_);
+        assembleJacobian(factorizationPoint_, factorizedScale_);
+        linearSolver_.factorize(jacobian_);
+    }
 }
 
 void SolidSolver::checkFinite() const {

@@ -30,6 +30,7 @@
 //     (bending): explicitTimeStepLimit(). Needs drho > 0.
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include "palabos-ibm/solid/EdgeConditions.h"
@@ -38,6 +39,9 @@
 #include "palabos-ibm/solid/SparseLinearSolver.h"
 
 namespace pibm {
+
+class StateReader;
+class StateWriter;
 
 struct SolidParameters {
     double density = 1.0;  // drho: mass per unit area (length) in excess of the fluid; 0: massless
@@ -99,6 +103,13 @@ public:
     long totalNewtonIterations() const { return totalNewtonIterations_; }
     long factorizations() const { return factorizations_; }  // of the Newton matrix, so far
 
+    // Checkpoints: the whole state (positions, velocities, external force, time, the Newton counters and
+    // the point the kept factorisation was assembled at), under sections named `prefix`.*. A restored
+    // solver continues bit for bit as the saved one would have. load() throws std::runtime_error when
+    // the archive holds another grid.
+    void save(StateWriter& out, const std::string& prefix) const;
+    void load(StateReader& in, const std::string& prefix);
+
 private:
     void stepExplicit(double dt);
     void stepImplicit(double dt);
@@ -124,6 +135,7 @@ private:
     double time_ = 0.0;
     int lastNewtonIterations_ = 0;
     long totalNewtonIterations_ = 0;
+    Points factorizationPoint_;  // the Y the kept factorisation was assembled at
     bool factorized_ = false;
     double factorizedScale_ = 0.0;
     long factorizations_ = 0;

@@ -52,6 +52,13 @@ SceneSchema flowPastObstacleSchema() {
         .describe("lateral size in D (blockage D/width; 20: 5 %)");
     schema.integer("domain.span").atLeast(1).byDefault("4").describe("cylinder span in cells (periodic)");
     schema.choice("domain.lateral", {"velocity", "periodic"}).byDefault("velocity");
+    schema.choice("domain.outlet", {"pressure", "outflow"})
+        .byDefault("pressure")
+        .describe("pressure: fixed density 1; outflow: zero gradient (lets the mean density drift)");
+    schema.real("domain.sponge")
+        .atLeast(0)
+        .byDefault("1")
+        .describe("length of the viscosity sponge before the outlet, in D (0: none)");
     schema.real("flow.perturbation")
         .atLeast(0)
         .byDefault("0")
@@ -218,6 +225,10 @@ int run(int argc, char** argv) {
     if (upstream * n - 0.5 * n < margin)
         throw scene.error("domain.upstream", "puts the obstacle's kernel support on the inflow",
                           "a larger value");
+    const int spongeCells = static_cast<int>(std::lround(scene.real("domain.sponge") * n));
+    if (static_cast<double>(spongeCells) > (downstream - 2.0) * n)
+        throw scene.error("domain.sponge", "reaches within 2 D of the obstacle",
+                          "at most domain.downstream - 2");
     const double blockage = cylinder ? 1.0 / width : pi / 4.0 / (width * width);
     const Vec3 center{upstream * n, 0.5 * static_cast<double>(ny - 1), 0.5 * static_cast<double>(nz - 1)};
     FluidModel model = fluidModelFromScene(scene, units, ibmParameters.scheme == ForcingScheme::Guo);
@@ -234,7 +245,8 @@ int run(int argc, char** argv) {
 
     std::unique_ptr<Fluid> fluid = makeFluid(model, nx, ny, nz);
     const DomainBoundaries boundaries =
-        DomainBoundaries::channel(parseFaceCondition(scene.string("domain.lateral")), uLattice, cylinder);
+        DomainBoundaries::channel(parseFaceCondition(scene.string("domain.lateral")), uLattice, cylinder,
+                                  parseFaceCondition(scene.string("domain.outlet")), spongeCells);
     fluid->setBoundaries(boundaries);
     const double kick = scene.real("flow.perturbation") * uLattice;
     fluid->initialize([&](plb::plint x, plb::plint y, plb::plint, double& rho, Vec3& u) {

@@ -63,6 +63,7 @@ pibm_bad_input(machTooHigh "numerics.latticeVelocity.*Mach" "${ok}" numerics.lat
 pibm_bad_input(obstacleOutside "obstacle.center.*outside the domain" "${ok}" obstacle.center=20\ 2\ 2)
 pibm_bad_input(outputNotWritable "output.dir.*/proc/pibm" "${ok}" output.dir=/proc/pibm/out)
 pibm_bad_input(missingFile "nowhere.xml" "@${work}/nowhere.xml")
+pibm_bad_input(blockCount "fluid.blocks.*one block per rank" "${ok}" fluid.blocks=2\ 1\ 1)
 
 # --- A solid-only scene assembles no fluid stage at all ------------------------------------------------
 set(solidOnly $<TARGET_FILE:swingingFilament>)
@@ -89,6 +90,16 @@ add_test(NAME restart_otherRanks COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/restar
          $<TARGET_FILE:compareFields> ${work}/restart2 2 ${PIBM_MPIEXEC} ${PIBM_MPIEXEC_FLAGS})
 set_tests_properties(restart_sameRanks PROPERTIES TIMEOUT 300)
 set_tests_properties(restart_otherRanks PROPERTIES TIMEOUT 300 PROCESSORS 2)
+# The coupled flapping scenes: fluid, structures (solver state, marker forces), probe series and field list.
+foreach(scene flappingFlag flappingFilament)
+  foreach(np 1 2)
+    add_test(NAME restart_${scene}_np${np}
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/flappingRestart.sh $<TARGET_FILE:${scene}>
+                     ${PROJECT_SOURCE_DIR}/showCases/${scene}/${scene}.xml $<TARGET_FILE:compareFields>
+                     ${work}/restart_${scene}_${np} ${np} ${PIBM_MPIEXEC} ${PIBM_MPIEXEC_FLAGS})
+    set_tests_properties(restart_${scene}_np${np} PROPERTIES TIMEOUT 300 PROCESSORS ${np} LABELS "mpi;fsi")
+  endforeach()
+endforeach()
 # SIGTERM and the wall-time budget: checkpoint, status "checkpointed", exit 0, exact continuation.
 foreach(how signal walltime)
   add_test(NAME interrupt_${how} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/interrupt.sh ${how} ${demo} ${demoScene}
