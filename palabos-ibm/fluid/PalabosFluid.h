@@ -34,8 +34,11 @@ public:
     double averageEnergy() override;
     double averageDensity() override;
     FluidHealth health() override;
-    void save(const std::string& file) const override { plb::saveBinaryBlock(lattice_, file); }
-    void load(const std::string& file) override { plb::loadBinaryBlock(lattice_, file); }
+    // The populations and external fields (saveBinaryBlock), and the velocity each zero-gradient outflow
+    // node's boundary dynamics holds (set from its neighbour every step, kept in the dynamics object, not
+    // in the cell: without it a restart differs from the first step on), in <file>.outflow<i>.
+    void save(const std::string& file) const override;
+    void load(const std::string& file) override;
     std::vector<Vec3> velocities(const plb::Box3D& box) override;
 
     // For plugin code that works on the lattice itself (data processors).
@@ -49,6 +52,7 @@ private:
     Lattice lattice_;
     std::unique_ptr<plb::OnLatticeBoundaryCondition3D<double, Descriptor>> boundaryCondition_;
     DomainBoundaries boundaries_;
+    std::vector<plb::Box3D> outflowBoxes_;  // the nodes with a zero-gradient outflow condition
 };
 
 }  // namespace pibm

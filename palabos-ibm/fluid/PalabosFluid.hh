@@ -6,6 +6,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
+#include <memory>
 #include <stdexcept>
 #include <type_traits>
 
@@ -35,6 +37,26 @@ struct InitialStateFunction {
         Vec3 v{0.0, 0.0, 0.0};
         state(x, y, z, rho, v);
         u = plb::Array<double, 3>(v[0], v[1], v[2]);
+    }
+};
+
+// blocks: lattice, u. Sets the velocity the boundary dynamics of each node holds (Palabos' defineVelocity).
+template <template <typename U> class Descriptor>
+class DefineBoundaryVelocity final : public plb::BoxProcessingFunctional3D_LT<double, Descriptor, double, 3> {
+public:
+    void process(plb::Box3D domain, plb::BlockLattice3D<double, Descriptor>& lattice,
+                 plb::TensorField3D<double, 3>& velocity) override {
+        const plb::Dot3D offset = plb::computeRelativeDisplacement(lattice, velocity);
+        for (plb::plint x = domain.x0; x <= domain.x1; ++x)
+            for (plb::plint y = domain.y0; y <= domain.y1; ++y)
+                for (plb::plint z = domain.z0; z <= domain.z1; ++z)
+                    lattice.get(x, y, z).defineVelocity(
+                        velocity.get(x + offset.x, y + offset.y, z + offset.z));
+    }
+    DefineBoundaryVelocity* clone() const override { return new DefineBoundaryVelocity(*this); }
+    void getTypeOfModification(std::vector<plb::modif::ModifT>& modified) const override {
+        modified[0] = plb::modif::dynamicVariables;
+        modified[1] = plb::modif::nothing;
     }
 };
 
@@ -107,11 +129,38 @@ template <template <typename U> class Descriptor>
 PalabosFluid<Descriptor>::~PalabosFluid() = default;
 
 template <template <typename U> class Descriptor>
+void PalabosFluid<Descriptor>::save(const std::string& file) const {
+    plb::saveBinaryBlock(lattice_, file);
+    // Palabos' computeVelocity takes the lattice by non-const reference; it only reads it.
+    auto& lattice = const_cast<Lattice&>(lattice_);
+    for (std::size_t i = 0; i < outflowBoxes_.size(); ++i)
+        plb::saveBinaryBlock(*plb::computeVelocity(lattice, outflowBoxes_[i]),
+                             file + ".outflow" + std::to_string(i));
+}
+
+template <template <typename U> class Descriptor>
+void PalabosFluid<Descriptor>::load(const std::string& file) {
+    for (std::size_t i = 0; i <= outflowBoxes_.size(); ++i) {
+        const std::string part = i == 0 ? file : file + ".outflow" + std::to_string(i - 1);
+        if (!std::ifstream(part)) throw std::runtime_error("the checkpoint has no " + part);
+    }
+    plb::loadBinaryBlock(lattice_, file);
+    for (std::size_t i = 0; i < outflowBoxes_.size(); ++i) {
+        std::unique_ptr<plb::MultiTensorField3D<double, 3>> velocity =
+            plb::computeVelocity(lattice_, outflowBoxes_[i]);
+        plb::loadBinaryBlock(*velocity, file + ".outflow" + std::to_string(i));
+        plb::applyProcessingFunctional(new detail::DefineBoundaryVelocity<Descriptor>(), outflowBoxes_[i],
+                                       lattice_, *velocity);
+    }
+}
+
+template <template <typename U> class Descriptor>
 void PalabosFluid<Descriptor>::setBoundaries(const DomainBoundaries& boundaries) {
     if (const std::string problem = boundaries.inconsistency(); !problem.empty()) {
         throw std::invalid_argument(problem);
     }
     boundaries_ = boundaries;
+    outflowBoxes_.clear();
     const plb::Box3D d = lattice_.getBoundingBox();
     // Sponge layers: the cells get their own dynamics objects first (the sponge sets omega per cell; the
     // bulk cells share the background dynamics), before the face conditions wrap them.
@@ -210,6 +259,7 @@ void PalabosFluid<Descriptor>::setBoundaries(const DomainBoundaries& boundaries)
                 case FaceCondition::Outflow:
                     boundaryCondition_->setVelocityConditionOnBlockBoundaries(lattice_, box,
                                                                               plb::boundary::outflow);
+                    outflowBoxes_.push_back(box);
                     break;
                 case FaceCondition::Pressure:
                     boundaryCondition_->setPressureConditionOnBlockBoundaries(lattice_, box,

@@ -6,6 +6,8 @@
 // the domain, in the block whose bulk holds the node nearest to it. Reductions count owned copies only.
 #pragma once
 
+#include <array>
+
 #include <cstddef>
 #include <vector>
 
@@ -15,11 +17,15 @@
 namespace pibm {
 
 struct HeldMarker {
-    std::size_t index = 0;              // into the marker list of the MarkerField
-    Vec3 position{0.0, 0.0, 0.0};       // of this image, absolute lattice coordinates
-    Vec3 force{0.0, 0.0, 0.0};          // this copy of g_k
-    Vec3 interpolated{0.0, 0.0, 0.0};   // u(X_k) of the last interpolation
-    double density = 1.0;               // rho(X_k) of the last interpolation
+    std::size_t index = 0;         // into the marker list of the MarkerField
+    Vec3 position{0.0, 0.0, 0.0};  // of the marker, wrapped into the domain (lattice coordinates)
+    // This image's offset in cells along the periodic axes (0, or -+ the domain's extent): its kernel
+    // weights are the marker's own, at nodes shifted by it, so every copy computes the same force bit
+    // for bit (a checkpoint keeps one force per marker).
+    std::array<plb::plint, 3> shift{0, 0, 0};
+    Vec3 force{0.0, 0.0, 0.0};         // this copy of g_k
+    Vec3 interpolated{0.0, 0.0, 0.0};  // u(X_k) of the last interpolation
+    double density = 1.0;              // rho(X_k) of the last interpolation
     bool owned = false;
 };
 

@@ -25,9 +25,12 @@ plb::Box3D toAbsolute(const plb::Box3D& local, const plb::AtomicBlock3D& block) 
 struct AxisWeights {
     plb::plint lo = 0, hi = -1;
     double w[8] = {0, 0, 0, 0, 0, 0, 0, 0};
-    AxisWeights(double x, const DeltaKernel& kernel) {
+    // The weights at x, on nodes shifted by `shift` cells (a periodic image).
+    AxisWeights(double x, plb::plint shift, const DeltaKernel& kernel) {
         supportRange(x, kernel.halfWidth(), lo, hi);
         for (plb::plint i = lo; i <= hi; ++i) w[i - lo] = kernel(static_cast<double>(i) - x);
+        lo += shift;
+        hi += shift;
     }
 };
 
@@ -47,7 +50,8 @@ void SelectMarkers::processGenericBlocks(plb::Box3D domain, std::vector<plb::Ato
             for (int sy = -1; sy <= 1; ++sy)
                 for (int sz = -1; sz <= 1; ++sz) {
                     const int s[3] = {sx, sy, sz};
-                    Vec3 p = g.wrapped[k];
+                    const Vec3& p = g.wrapped[k];
+                    std::array<plb::plint, 3> shift{0, 0, 0};
                     bool touches = true;
                     bool owned = true;
                     for (int a = 0; a < 3 && touches; ++a) {
@@ -55,9 +59,11 @@ void SelectMarkers::processGenericBlocks(plb::Box3D domain, std::vector<plb::Ato
                             touches = false;
                             break;
                         }
-                        p[a] += static_cast<double>(s[a] * g.extent[a]);
+                        shift[static_cast<std::size_t>(a)] = s[a] * g.extent[a];
                         plb::plint lo, hi;
                         supportRange(p[a], h, lo, hi);
+                        lo += shift[static_cast<std::size_t>(a)];
+                        hi += shift[static_cast<std::size_t>(a)];
                         touches = hi >= bulkLo[a] && lo <= bulkHi[a];
                         const auto nearest = static_cast<plb::plint>(std::floor(p[a] + 0.5));
                         owned = owned && s[a] == 0 && nearest >= bulkLo[a] && nearest <= bulkHi[a];
@@ -66,6 +72,7 @@ void SelectMarkers::processGenericBlocks(plb::Box3D domain, std::vector<plb::Ato
                     HeldMarker held;
                     held.index = k;
                     held.position = p;
+                    held.shift = shift;
                     held.force = (*g.markers)[k].force;
                     held.owned = owned;
                     data.markers.push_back(held);
@@ -86,7 +93,8 @@ void SpreadForces::processGenericBlocks(plb::Box3D domain, std::vector<plb::Atom
         for (plb::plint y = box.y0; y <= box.y1; ++y)
             for (plb::plint z = box.z0; z <= box.z1; ++z) force.get(x - o.x, y - o.y, z - o.z).resetToZero();
     for (const HeldMarker& m : data.markers) {
-        const AxisWeights wx(m.position[0], kernel_), wy(m.position[1], kernel_), wz(m.position[2], kernel_);
+        const AxisWeights wx(m.position[0], m.shift[0], kernel_), wy(m.position[1], m.shift[1], kernel_),
+            wz(m.position[2], m.shift[2], kernel_);
         const double dV = (*markers_)[m.index].weight;
         for (plb::plint x = std::max(wx.lo, box.x0); x <= std::min(wx.hi, box.x1); ++x)
             for (plb::plint y = std::max(wy.lo, box.y0); y <= std::min(wy.hi, box.y1); ++y)
@@ -112,7 +120,8 @@ void InterpolateVelocity::processGenericBlocks(plb::Box3D, std::vector<plb::Atom
     // Start: u' alone (G still holds the last step's force).
     const bool withForce = update_ != ForceUpdate::Start && gain_ != 0.0;
     for (HeldMarker& m : data.markers) {
-        const AxisWeights wx(m.position[0], kernel_), wy(m.position[1], kernel_), wz(m.position[2], kernel_);
+        const AxisWeights wx(m.position[0], m.shift[0], kernel_), wy(m.position[1], m.shift[1], kernel_),
+            wz(m.position[2], m.shift[2], kernel_);
         Vec3 u{0.0, 0.0, 0.0};
         double rho = 0.0;
         // Fixed order relative to the marker: every block holding it sums the same terms in the same order.

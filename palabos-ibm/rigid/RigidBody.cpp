@@ -14,8 +14,8 @@ Vec3 cross(const Vec3& a, const Vec3& b) {
 }  // namespace
 
 Vec3 rotate(const Vec3& v, const Vec3& axisAngle) {
-    const double angle = std::sqrt(axisAngle[0] * axisAngle[0] + axisAngle[1] * axisAngle[1] +
-                                   axisAngle[2] * axisAngle[2]);
+    const double angle =
+        std::sqrt(axisAngle[0] * axisAngle[0] + axisAngle[1] * axisAngle[1] + axisAngle[2] * axisAngle[2]);
     if (angle == 0.0) return v;
     const Vec3 k{axisAngle[0] / angle, axisAngle[1] / angle, axisAngle[2] / angle};
     const double c = std::cos(angle), s = std::sin(angle);
@@ -28,7 +28,10 @@ Vec3 rotate(const Vec3& v, const Vec3& axisAngle) {
 
 RigidBody::RigidBody(std::string name, std::vector<SurfacePoint> surface, const Vec3& center,
                      PrescribedMotion motion, double thickness)
-    : name_(std::move(name)), surface_(std::move(surface)), center0_(center), motion_(motion),
+    : name_(std::move(name)),
+      surface_(std::move(surface)),
+      center0_(center),
+      motion_(motion),
       thickness_(thickness) {
     if (!(thickness_ > 0.0)) throw std::invalid_argument("rigid body '" + name_ + "': thickness must be > 0");
 }

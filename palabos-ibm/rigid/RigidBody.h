@@ -28,8 +28,8 @@ struct BodyLoad {
 class RigidBody {
 public:
     // `thickness`: the marker weight is area x thickness (lattice units; 1 is one lattice spacing).
-    RigidBody(std::string name, std::vector<SurfacePoint> surface, const Vec3& center, PrescribedMotion motion,
-              double thickness = 1.0);
+    RigidBody(std::string name, std::vector<SurfacePoint> surface, const Vec3& center,
+              PrescribedMotion motion, double thickness = 1.0);
 
     const std::string& name() const { return name_; }
     const PrescribedMotion& motion() const { return motion_; }

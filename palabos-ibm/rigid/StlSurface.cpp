@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "palabos-ibm/fluid/Palabos.h"
+#include "palabos-ibm/rigid/StlFile.h"
 #include "palabos-ibm/rigid/SurfaceSampling.h"
 
 namespace pibm {
@@ -20,7 +21,13 @@ Vec3 cross(const Vec3& a, const Vec3& b) {
 
 }  // namespace
 
-std::vector<SurfacePoint> stlSurface(const std::string& file, double scale, const Vec3& origin, double spacing) {
+std::vector<SurfacePoint> stlSurface(const std::string& file, double scale, const Vec3& origin,
+                                     double spacing) {
+    try {
+        inspectStl(file);  // TriangleSet itself would crash on a bad file
+    } catch (const std::runtime_error& e) {
+        throw std::runtime_error("STL file " + file + " " + e.what());
+    }
     plb::TriangleSet<double> set(file, plb::DBL);
     std::vector<SurfacePoint> out;
     for (const auto& tri : set.getTriangles()) {
@@ -32,7 +39,8 @@ std::vector<SurfacePoint> stlSurface(const std::string& file, double scale, cons
         const Vec3 e3{p[2][0] - p[1][0], p[2][1] - p[1][1], p[2][2] - p[1][2]};
         const double area = 0.5 * norm(cross(e1, e2));
         if (area <= 0.0) continue;
-        const long m = std::max(1L, static_cast<long>(std::ceil(std::max({norm(e1), norm(e2), norm(e3)}) / spacing - 1e-9)));
+        const long m = std::max(
+            1L, static_cast<long>(std::ceil(std::max({norm(e1), norm(e2), norm(e3)}) / spacing - 1e-9)));
         const double sub = area / static_cast<double>(m * m);
         auto at = [&](double u, double v) {
             return Vec3{p[0][0] + u * e1[0] + v * e2[0], p[0][1] + u * e1[1] + v * e2[1],

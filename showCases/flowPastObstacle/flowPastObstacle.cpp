@@ -6,6 +6,13 @@
 // settled part), strouhal (null without shedding), wake_length (D, from the centre line at the end),
 // slip_residual, blockage, and the stage costs.
 //
+// obstacle.shape = stl: the surface of obstacle.file (ASCII or binary STL; a relative path from the working
+// directory, else from the scene file's folder), scaled so that obstacle.stlLength file units are one D (0:
+// its largest extent), centred on its bounding box; C_D and blockage use the bounding box's frontal area.
+//
+// Checkpoints (checkpoint.*): the fluid, the marker forces (the warm start carries them), the samples and
+// the series so far; the bodies' phases follow from the step (prescribed motion).
+//
 // obstacle.shape = impeller: a flat-bladed impeller (4 blades, diameter D, height D/4, about z) turning in
 // a closed box (no-slip walls, domain.width D on each side) at tip speed U, from rest. Writes torque.csv
 // and summary.json: torque_z (lattice units, mean over the settled part), power_number
@@ -15,9 +22,14 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
+#include <map>
 #include <memory>
+#include <stdexcept>
 #include <string>
 
+#include "palabos-ibm/core/BlowUpWatch.h"
+#include "palabos-ibm/core/Checkpoint.h"
 #include "palabos-ibm/core/CommandLine.h"
 #include "palabos-ibm/core/RunContext.h"
 #include "palabos-ibm/fluid/Fluid.h"
@@ -25,7 +37,11 @@
 #include "palabos-ibm/ibm/ImmersedBoundary.h"
 #include "palabos-ibm/ibm/SceneIbm.h"
 #include "palabos-ibm/io/CsvSeries.h"
+#include "palabos-ibm/io/MainRank.h"
+#include "palabos-ibm/io/StateArchive.h"
 #include "palabos-ibm/rigid/RigidBody.h"
+#include "palabos-ibm/rigid/StlFile.h"
+#include "palabos-ibm/rigid/SurfaceSampling.h"
 #include "palabos-ibm/scene/Scene.h"
 #include "palabos-ibm/scene/SceneSchema.h"
 #include "palabos-ibm/units/SceneUnits.h"
@@ -40,7 +56,16 @@ SceneSchema flowPastObstacleSchema() {
     declareUnits(schema, "10", "cells per obstacle diameter D");
     declareFluid(schema);
     declareIbm(schema);
-    schema.choice("obstacle.shape", {"cylinder", "sphere", "impeller"}).byDefault("cylinder");
+    declareWatch(schema);
+    declareCheckpoint(schema);
+    schema.choice("obstacle.shape", {"cylinder", "sphere", "stl", "impeller"}).byDefault("cylinder");
+    schema.string("obstacle.file")
+        .byDefault("")
+        .describe("STL surface (obstacle.shape = stl): relative to the working directory or the scene file");
+    schema.real("obstacle.stlLength")
+        .atLeast(0)
+        .byDefault("0")
+        .describe("file units that make one D (0: the surface's largest bounding-box extent)");
     schema.real("domain.upstream").greaterThan(1).byDefault("8").describe("inflow to obstacle centre, in D");
     schema.real("domain.downstream")
         .greaterThan(1)
@@ -52,13 +77,13 @@ SceneSchema flowPastObstacleSchema() {
         .describe("lateral size in D (blockage D/width; 20: 5 %)");
     schema.integer("domain.span").atLeast(1).byDefault("4").describe("cylinder span in cells (periodic)");
     schema.choice("domain.lateral", {"velocity", "periodic"}).byDefault("velocity");
-    schema.choice("domain.outlet", {"pressure", "outflow"})
-        .byDefault("pressure")
-        .describe("pressure: fixed density 1; outflow: zero gradient (lets the mean density drift)");
+    schema.choice("domain.outlet", {"outflow", "pressure"})
+        .byDefault("outflow")
+        .describe("outflow: zero gradient; pressure: fixed density 1 (at Re 40, D 8 it needs a sponge)");
     schema.real("domain.sponge")
         .atLeast(0)
-        .byDefault("1")
-        .describe("length of the viscosity sponge before the outlet, in D (0: none)");
+        .byDefault("0")
+        .describe("length of the viscosity sponge before the outlet, in D (0: none; it shortens the domain)");
     schema.real("flow.perturbation")
         .atLeast(0)
         .byDefault("0")
@@ -98,6 +123,61 @@ double strouhal(const std::vector<double>& t, const std::vector<double>& cl) {
     return static_cast<double>(crossings.size() - 1) / (crossings.back() - crossings.front());
 }
 
+// Checkpoints of a rigid-body run (either path): the fluid, the marker forces and the samples so far
+// (named vectors); the series file is copied along.
+class RigidCheckpoint {
+public:
+    RigidCheckpoint(RunContext& context, Fluid& fluid, ImmersedBoundary& ib, std::string seriesFile)
+        : context_(context), fluid_(fluid), ib_(ib), seriesFile_(std::move(seriesFile)) {}
+
+    void save(const std::string& dir, const std::map<std::string, std::vector<double>>& samples,
+              CsvSeries* series) const {
+        fluid_.save(dir + "/fluid.dat");
+        StateWriter state;
+        const std::vector<Vec3> g = ib_.field().gatherForces();  // collective
+        state.put("markerForces", g.empty() ? nullptr : g.front().data(), 3 * g.size());
+        for (const auto& [name, values] : samples) state.put("samples." + name, values);
+        if (series) series->flush();
+        onMainRankThenShare([&] {
+            state.save(dir + "/state.bin");
+            std::filesystem::copy_file(context_.outputPath(seriesFile_), dir + "/" + seriesFile_);
+        });
+    }
+
+    // Restores what save() wrote; `markers` are the markers at the saved step. Returns the next step.
+    long restore(const std::string& dir, std::vector<Marker> markers,
+                 std::map<std::string, std::vector<double>>& samples) const {
+        fluid_.load(dir + "/fluid.dat");
+        StateReader state(dir + "/state.bin");
+        std::vector<Vec3> g(markers.size());
+        state.get("markerForces", g.empty() ? nullptr : g.front().data(), 3 * g.size());
+        for (std::size_t k = 0; k < markers.size(); ++k) markers[k].force = g[k];
+        ib_.restoreMarkers(std::move(markers));
+        for (auto& [name, values] : samples) values = state.get("samples." + name);
+        state.finish();
+        onMainRankThenShare([&] {
+            std::filesystem::copy_file(dir + "/" + seriesFile_, context_.outputPath(seriesFile_),
+                                       std::filesystem::copy_options::overwrite_existing);
+        });
+        context_.summary()["restarted_from"] = dir;
+        const long next = static_cast<long>(CheckpointStore::readState(dir).at("step").asNumber()) + 1;
+        context_.log().info("restarting from " + dir + " at step " + std::to_string(next));
+        return next;
+    }
+
+private:
+    RunContext& context_;
+    Fluid& fluid_;
+    ImmersedBoundary& ib_;
+    std::string seriesFile_;
+};
+
+void addFluidWatch(StagePipeline& pipeline, Fluid& fluid, const WatchLimits& watch) {
+    pipeline.add(
+        "blow-up-watch", "NaN, Mach <= " + std::to_string(watch.maxMach).substr(0, 4) + ", density band",
+        [&fluid, watch](long step) { checkFluidHealth(fluid.health(), step, watch); }, watch.every);
+}
+
 // The impeller in a closed box (obstacle.shape = impeller); see the header comment.
 int runImpeller(RunContext& context, bool dryRun) {
     const Scene& scene = context.scene();
@@ -114,6 +194,8 @@ int runImpeller(RunContext& context, bool dryRun) {
     if (static_cast<double>(side) < n + 2.0 * (ibmParameters.kernel.halfWidth() + 2.0))
         throw scene.error("domain.width", "leaves the impeller's kernel support on the walls",
                           "a larger value");
+    const WatchLimits watch = watchFromScene(scene);
+    const std::string restart = context.restartCheckpoint();  // validated before anything is written
 
     if (!dryRun) context.openOutput();
     for (const std::string& w : warnings) context.log().warn(w);
@@ -132,6 +214,14 @@ int runImpeller(RunContext& context, bool dryRun) {
     std::unique_ptr<ImmersedBoundary> ib = makeImmersedBoundary(*fluid, ibmParameters);
     std::vector<Marker> markers = markersAt(bodies, 0.0);
     ib->setMarkers(markers);
+    const RigidCheckpoint checkpoint(context, *fluid, *ib, "torque.csv");
+    std::map<std::string, std::vector<double>> samples{{"step", {}}, {"torque", {}}};
+    long firstStep = 1;
+    if (!restart.empty() && !dryRun) {
+        const long saved = static_cast<long>(CheckpointStore::readState(restart).at("step").asNumber());
+        markers = markersAt(bodies, static_cast<double>(saved));  // the phase of the saved step
+        firstStep = checkpoint.restore(restart, markers, samples);
+    }
 
     context.summary()["domain_cells"] = Json(fluid->cellCount());
     context.summary()["markers"] = Json(static_cast<long>(markers.size()));
@@ -140,6 +230,7 @@ int runImpeller(RunContext& context, bool dryRun) {
 
     StagePipeline& pipeline = context.pipeline();
     pipeline.add("collide-and-stream", model.describe(), [&](long) { fluid->collideAndStream(); });
+    addFluidWatch(pipeline, *fluid, watch);
     pipeline.add("rigid-motion", "impeller markers at t", [&](long step) {
         markers = markersAt(bodies, static_cast<double>(step));
         ib->setMarkers(markers);
@@ -148,10 +239,10 @@ int runImpeller(RunContext& context, bool dryRun) {
                  [&](long) { ib->applyForcing(); });
     std::unique_ptr<CsvSeries> series;
     if (!dryRun)
-        series = std::make_unique<CsvSeries>(context.outputPath("torque.csv"),
-                                             std::vector<std::string>{"t", "revolutions", "T_z", "slip"});
-    std::vector<double> settledTorque;
-    double lastTorque = 0.0;
+        series = std::make_unique<CsvSeries>(
+            context.outputPath("torque.csv"), std::vector<std::string>{"t", "revolutions", "T_z", "slip"},
+            restart.empty() ? CsvSeries::Mode::Create : CsvSeries::Mode::Continue);
+    double lastTorque = samples["torque"].empty() ? 0.0 : samples["torque"].back();
     pipeline.add(
         "diagnostics", "torque, slip -> torque.csv",
         [&](long step) {
@@ -159,17 +250,25 @@ int runImpeller(RunContext& context, bool dryRun) {
             lastTorque = bodyLoads(bodies, markers, ib->field().gatherForces(), t)[0].torque[2];
             const double slip = ib->measureSlip(tip);
             if (!std::isfinite(lastTorque) || !std::isfinite(slip))
-                throw std::runtime_error("the flow diverged at step " + std::to_string(step));
+                throw Divergence("impeller torque", lastTorque, step, "the impeller's markers",
+                                 "a finite torque and slip");
             if (series) series->append({t * units.dt(), omega * t / (2.0 * pi), lastTorque, slip});
-            if (step >= settledStep) settledTorque.push_back(lastTorque);
+            samples["step"].push_back(t);
+            samples["torque"].push_back(lastTorque);
         },
         diagnosticsEvery);
+    context.enableCheckpoints(checkpointFromScene(scene),
+                              [&](const std::string& dir) { checkpoint.save(dir, samples, series.get()); });
     if (dryRun) {
         context.log().info(pipeline.listing());
         return 0;
     }
-    context.runLoop(1, lastStep, units.dt(), static_cast<double>(fluid->cellCount()));
+    context.runLoop(firstStep, lastStep, units.dt(), static_cast<double>(fluid->cellCount()));
 
+    std::vector<double> settledTorque;
+    for (std::size_t i = 0; i < samples["step"].size(); ++i)
+        if (samples["step"][i] >= static_cast<double>(settledStep))
+            settledTorque.push_back(samples["torque"][i]);
     double torque = 0.0;
     for (double v : settledTorque) torque += v;
     if (!settledTorque.empty()) torque /= static_cast<double>(settledTorque.size());
@@ -216,26 +315,74 @@ int run(int argc, char** argv) {
     const IbmParameters ibmParameters = ibmParametersFromScene(scene);
     const double spacing = scene.real("ibm.spacing");
     const double n = units.cellsPerLength();
-    const bool cylinder = scene.string("obstacle.shape") == "cylinder";
+    const std::string shape = scene.string("obstacle.shape");
+    const bool cylinder = shape == "cylinder";
+    // An STL obstacle: checked here (Palabos' reader would crash on a bad file), in lattice units below.
+    StlInfo stl;
+    std::string stlPath;
+    double stlScale = 1.0;  // lattice units per file unit
+    if (shape == "stl") {
+        const std::string file = scene.string("obstacle.file");
+        if (file.empty())
+            throw scene.error("obstacle.file", "is empty, and obstacle.shape = stl needs a surface",
+                              "the path of an STL file (ASCII or binary)");
+        // A relative path: from the working directory, else from the scene file's folder.
+        std::filesystem::path path(file);
+        if (path.is_relative() && !std::filesystem::exists(path) && !scene.file().empty()) {
+            const std::filesystem::path besideScene =
+                std::filesystem::path(scene.file()).parent_path() / path;
+            if (std::filesystem::exists(besideScene)) path = besideScene;
+        }
+        stlPath = path.string();
+        try {
+            stl = inspectStl(stlPath);
+        } catch (const std::runtime_error& e) {
+            throw scene.error("obstacle.file",
+                              std::string(e.what()) + (stlPath != file ? " (" + stlPath + ")" : ""),
+                              "an STL surface (ASCII or binary) with at least one triangle of positive area");
+        }
+        const double length =
+            scene.real("obstacle.stlLength") > 0.0 ? scene.real("obstacle.stlLength") : stl.largestExtent();
+        stlScale = n / length;
+    }
+    // Half the obstacle's extent along x, y, z, in D.
+    Vec3 halfExtent{0.5, 0.5, 0.5};
+    if (shape == "stl")
+        for (int a = 0; a < 3; ++a) halfExtent[a] = 0.5 * (stl.upper[a] - stl.lower[a]) * stlScale / n;
     const double upstream = scene.real("domain.upstream"), downstream = scene.real("domain.downstream");
     const double width = scene.real("domain.width");
     const plb::plint nx = std::lround((upstream + downstream) * n), ny = std::lround(width * n);
     const plb::plint nz = cylinder ? scene.integer("domain.span") : ny;
     const double margin = ibmParameters.kernel.halfWidth() + 2.0;  // support off the inflow node layer
-    if (upstream * n - 0.5 * n < margin)
+    if (upstream * n - halfExtent[0] * n < margin)
         throw scene.error("domain.upstream", "puts the obstacle's kernel support on the inflow",
                           "a larger value");
+    if (downstream * n - halfExtent[0] * n < margin)
+        throw scene.error("domain.downstream", "puts the obstacle's kernel support on the outflow",
+                          "a larger value");
+    for (int a = 1; a < (cylinder ? 2 : 3); ++a)
+        if (0.5 * width * n - halfExtent[a] * n < margin)
+            throw scene.error("domain.width",
+                              "puts the obstacle (half extent " + std::to_string(halfExtent[a]) +
+                                  " D across the flow) or its kernel support outside the domain",
+                              "a larger value");
     const int spongeCells = static_cast<int>(std::lround(scene.real("domain.sponge") * n));
     if (static_cast<double>(spongeCells) > (downstream - 2.0) * n)
         throw scene.error("domain.sponge", "reaches within 2 D of the obstacle",
                           "at most domain.downstream - 2");
-    const double blockage = cylinder ? 1.0 / width : pi / 4.0 / (width * width);
+    // Frontal area, in D^2 (per D of span for the cylinder): the bounding box's for an STL surface.
+    const double frontal = cylinder            ? 1.0
+                           : shape == "sphere" ? pi / 4.0
+                                               : 4.0 * halfExtent[1] * halfExtent[2];
+    const double blockage = cylinder ? 1.0 / width : frontal / (width * width);
     const Vec3 center{upstream * n, 0.5 * static_cast<double>(ny - 1), 0.5 * static_cast<double>(nz - 1)};
     FluidModel model = fluidModelFromScene(scene, units, ibmParameters.scheme == ForcingScheme::Guo);
     const long lastStep = stepsFor(scene.real("numerics.endTime"), units);
     const long settledStep = std::lround(scene.real("numerics.settledFrom") * static_cast<double>(lastStep));
     const long diagnosticsEvery = stepsFor(scene.real("output.diagnosticsEvery"), units);
     const double uLattice = units.latticeVelocity();
+    const WatchLimits watch = watchFromScene(scene);
+    const std::string restart = context.restartCheckpoint();  // validated before anything is written
 
     if (!dryRun) context.openOutput();
     for (const std::string& w : warnings) context.log().warn(w);
@@ -259,14 +406,22 @@ int run(int argc, char** argv) {
 
     const double radius = 0.5 * n;
     std::vector<RigidBody> bodies;
-    bodies.emplace_back(
-        cylinder ? "cylinder" : "sphere",
-        cylinder ? cylinderSurface(radius, static_cast<double>(nz), spacing) : sphereSurface(radius, spacing),
-        center, PrescribedMotion{});
+    std::vector<SurfacePoint> surface;
+    if (cylinder)
+        surface = cylinderSurface(radius, static_cast<double>(nz), spacing);
+    else if (shape == "sphere")
+        surface = sphereSurface(radius, spacing);
+    else
+        surface = stlSurface(stlPath, stlScale, stl.center(), spacing);
+    bodies.emplace_back(shape, std::move(surface), center, PrescribedMotion{});
     std::unique_ptr<ImmersedBoundary> ib = makeImmersedBoundary(*fluid, ibmParameters);
     const std::vector<Marker> markers = markersAt(bodies, 0.0);
     ib->setMarkers(markers);
-    const double area = cylinder ? n * static_cast<double>(nz) : pi * radius * radius;
+    const RigidCheckpoint checkpoint(context, *fluid, *ib, "forces.csv");
+    std::map<std::string, std::vector<double>> samples{{"t", {}}, {"cd", {}}, {"cl", {}}, {"slip", {}}};
+    long firstStep = 1;
+    if (!restart.empty() && !dryRun) firstStep = checkpoint.restore(restart, markers, samples);
+    const double area = cylinder ? n * static_cast<double>(nz) : frontal * n * n;
     const double dynamicLoad = 0.5 * uLattice * uLattice * area;
 
     context.summary()["domain_cells"] = Json(fluid->cellCount());
@@ -276,37 +431,48 @@ int run(int argc, char** argv) {
 
     StagePipeline& pipeline = context.pipeline();
     pipeline.add("collide-and-stream", model.describe(), [&](long) { fluid->collideAndStream(); });
+    addFluidWatch(pipeline, *fluid, watch);
     pipeline.add("ibm-forcing", ibmParameters.describe() + ", " + std::to_string(markers.size()) + " markers",
                  [&](long) { ib->applyForcing(); });
     std::unique_ptr<CsvSeries> series;
     if (!dryRun)
-        series = std::make_unique<CsvSeries>(context.outputPath("forces.csv"),
-                                             std::vector<std::string>{"t", "C_D", "C_L", "slip"});
-    std::vector<double> settledT, settledCd, settledCl, settledSlip;
+        series = std::make_unique<CsvSeries>(
+            context.outputPath("forces.csv"), std::vector<std::string>{"t", "C_D", "C_L", "slip"},
+            restart.empty() ? CsvSeries::Mode::Create : CsvSeries::Mode::Continue);
     pipeline.add(
         "diagnostics", "C_D, C_L, slip -> forces.csv",
         [&](long step) {
             const BodyLoad load = bodyLoads(bodies, markers, ib->field().gatherForces(), 0.0)[0];
             const double slip = ib->measureSlip(uLattice);
             const double cd = load.force[0] / dynamicLoad, cl = load.force[1] / dynamicLoad;
-            if (!std::isfinite(cd))
-                throw std::runtime_error("the flow diverged at step " + std::to_string(step));
+            if (!std::isfinite(cd) || !std::isfinite(cl))
+                throw Divergence("drag coefficient", cd, step, "the " + shape + "'s markers",
+                                 "a finite force on the obstacle");
             const double t = static_cast<double>(step) * units.dt();
             if (series) series->append({t, cd, cl, slip});
-            if (step >= settledStep) {
-                settledT.push_back(t);
-                settledCd.push_back(cd);
-                settledCl.push_back(cl);
-                settledSlip.push_back(slip);
-            }
+            samples["t"].push_back(t);
+            samples["cd"].push_back(cd);
+            samples["cl"].push_back(cl);
+            samples["slip"].push_back(slip);
         },
         diagnosticsEvery);
+    context.enableCheckpoints(checkpointFromScene(scene),
+                              [&](const std::string& dir) { checkpoint.save(dir, samples, series.get()); });
     if (dryRun) {
         context.log().info(pipeline.listing());
         return 0;
     }
 
-    context.runLoop(1, lastStep, units.dt(), static_cast<double>(fluid->cellCount()));
+    context.runLoop(firstStep, lastStep, units.dt(), static_cast<double>(fluid->cellCount()));
+    std::vector<double> settledT, settledCd, settledCl, settledSlip;
+    const double settledTime = static_cast<double>(settledStep) * units.dt();
+    for (std::size_t i = 0; i < samples["t"].size(); ++i)
+        if (samples["t"][i] >= settledTime - 1e-12) {
+            settledT.push_back(samples["t"][i]);
+            settledCd.push_back(samples["cd"][i]);
+            settledCl.push_back(samples["cl"][i]);
+            settledSlip.push_back(samples["slip"][i]);
+        }
 
     auto mean = [](const std::vector<double>& v) {
         double s = 0.0;

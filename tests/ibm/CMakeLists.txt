@@ -8,7 +8,7 @@ set(fpo $<TARGET_FILE:flowPastObstacle>)
 set(fpoScene ${PROJECT_SOURCE_DIR}/showCases/flowPastObstacle/flowPastObstacle.xml)
 add_test(NAME stages_flowPastObstacle COMMAND ${fpo} ${fpoScene} --dry-run)
 set_tests_properties(stages_flowPastObstacle PROPERTIES TIMEOUT 60 PASS_REGULAR_EXPRESSION
-  "1\\. collide-and-stream +D3Q19 Guo-forced BGK[^\n]*\n +2\\. ibm-forcing +MDF l = 5, peskin4 kernel, Guo forcing")
+  "1\\. collide-and-stream +D3Q19 Guo-forced BGK[^\n]*\n +2\\. blow-up-watch[^\n]*\n +3\\. ibm-forcing +MDF l = 5, peskin4 kernel, Guo forcing")
 # Coarse CI checks of the cylinder (each under ~2 min on 2 cores); the resolved runs are
 # benchmarks/cylinderValidation.sh, results in docs/ibm.md. All: D = 8 cells, u = 0.1 (Mach 0.17), inflow
 # 5 D upstream, outflow 10 D downstream, far-field velocity faces 20 D apart (blockage 5 %), 2 ranks.
@@ -60,3 +60,40 @@ add_test(NAME badInput_guoForcingWithLes
          COMMAND bash ${PROJECT_SOURCE_DIR}/tests/mpi/badInput.sh ${fpo} ${CMAKE_CURRENT_BINARY_DIR}/badGuoLes
                  "ibm.forcing.*Guo forcing with fluid.les = true" @${fpoScene} fluid.les=true)
 set_tests_properties(badInput_guoForcingWithLes PROPERTIES TIMEOUT 60)
+
+# Checkpoint and restart (issue 7): N + restart + N against 2N, bit-identical on 1 rank, 1e-12 when the
+# second half runs on 2; the cylinder (forces.csv) and the rotating impeller (torque.csv: its phase comes
+# back with the step).
+set(cylinderSmall numerics.resolution=8 domain.upstream=3 domain.downstream=5 domain.width=6 output.diagnosticsEvery=0.05)
+set(impellerSmall obstacle.shape=impeller flow.Re=50 numerics.resolution=8 domain.width=2.5 output.diagnosticsEvery=0.1)
+foreach(np 1 2)
+  add_test(NAME restart_cylinder_np${np}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/obstacleRestart.sh ${fpo} ${fpoScene} ${CMAKE_CURRENT_BINARY_DIR}/restartCylinder${np}
+                   ${np} forces.csv 160 2 ${PIBM_MPIEXEC} ${PIBM_MPIEXEC_FLAGS} -- ${cylinderSmall})
+  add_test(NAME restart_impeller_np${np}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/obstacleRestart.sh ${fpo} ${fpoScene} ${CMAKE_CURRENT_BINARY_DIR}/restartImpeller${np}
+                   ${np} torque.csv 160 2 ${PIBM_MPIEXEC} ${PIBM_MPIEXEC_FLAGS} -- ${impellerSmall})
+  set_tests_properties(restart_cylinder_np${np} restart_impeller_np${np} PROPERTIES TIMEOUT 300 PROCESSORS ${np} LABELS "mpi")
+endforeach()
+
+# Bad STL input (issue 7): missing, empty, not an STL, and a surface too large for the domain. One clear
+# message naming obstacle.file (or the domain key), a non-zero exit, nothing written.
+function(pibm_bad_stl name regex)
+  add_test(NAME badInput_${name}
+           COMMAND bash ${PROJECT_SOURCE_DIR}/tests/mpi/badInput.sh ${fpo} ${CMAKE_CURRENT_BINARY_DIR}/bad_${name}
+                   "${regex}" @${fpoScene} obstacle.shape=stl ${ARGN})
+  set_tests_properties(badInput_${name} PROPERTIES TIMEOUT 60)
+endfunction()
+pibm_bad_stl(stlMissing "obstacle.file.*nowhere/body.stl.*cannot be opened" obstacle.file=/nowhere/body.stl)
+pibm_bad_stl(stlEmpty "obstacle.file.*is empty" obstacle.file=/dev/null)
+pibm_bad_stl(stlNotASurface "obstacle.file.*line 1: expected 'solid'" obstacle.file=${fpoScene})
+add_test(NAME badInput_stlNoFileGiven
+         COMMAND bash ${PROJECT_SOURCE_DIR}/tests/mpi/badInput.sh ${fpo} ${CMAKE_CURRENT_BINARY_DIR}/bad_stlNoFileGiven
+                 "obstacle.file.*needs a surface"
+                 "<scene><flow><Re>20</Re></flow><obstacle><shape>stl</shape></obstacle><numerics><endTime>1</endTime></numerics></scene>")
+set_tests_properties(badInput_stlNoFileGiven PROPERTIES TIMEOUT 60)
+pibm_bad_stl(stlTooLarge "domain.upstream.*obstacle" obstacle.file=cube.stl obstacle.stlLength=0.01)
+# The example surface (showCases/flowPastObstacle/cube.stl, found beside the scene) assembles the stages.
+add_test(NAME stages_flowPastObstacleStl COMMAND ${fpo} ${fpoScene} obstacle.shape=stl obstacle.file=cube.stl --dry-run)
+set_tests_properties(stages_flowPastObstacleStl PROPERTIES TIMEOUT 60 PASS_REGULAR_EXPRESSION
+  "2\\. blow-up-watch[^\n]*\n +3\\. ibm-forcing +MDF l = 5, peskin4 kernel, Guo forcing, [0-9]+ markers")

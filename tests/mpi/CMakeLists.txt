@@ -89,6 +89,11 @@ add_test(NAME restart_sameRanks COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/restart
 add_test(NAME restart_otherRanks COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/restart.sh ${demo} ${demoScene}
          $<TARGET_FILE:compareFields> ${work}/restart2 2 ${PIBM_MPIEXEC} ${PIBM_MPIEXEC_FLAGS})
 set_tests_properties(restart_sameRanks PROPERTIES TIMEOUT 300)
+# Far-field lateral faces: the flow leaves through the zero-gradient outlet (its boundary velocity must be
+# in the checkpoint too).
+add_test(NAME restart_outflowFarField COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/restart.sh ${demo} ${demoScene}
+         $<TARGET_FILE:compareFields> ${work}/restart3 1 ${PIBM_MPIEXEC} ${PIBM_MPIEXEC_FLAGS})
+set_tests_properties(restart_outflowFarField PROPERTIES TIMEOUT 300 ENVIRONMENT "RESTART_KEYS=domain.lateral=velocity")
 set_tests_properties(restart_otherRanks PROPERTIES TIMEOUT 300 PROCESSORS 2)
 # The coupled flapping scenes: fluid, structures (solver state, marker forces), probe series and field list.
 foreach(scene flappingFlag flappingFilament)

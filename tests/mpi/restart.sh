@@ -7,7 +7,9 @@ set -euo pipefail
 exe=$1 scene=$2 compare=$3 work=$4 np2=$5 mpirun=$6; shift 6
 flags=("$@")
 rm -rf "$work"; mkdir -p "$work"
-common=(numerics.endTime=2 output.fieldsEvery=2 "domain.size=8 3 3" "obstacle.center=2.5 1.5 1.5")
+# RESTART_KEYS (environment): more scene keys, e.g. domain.lateral=velocity (a zero-gradient outlet whose
+# boundary velocity lives in the dynamics objects, not in the cells).
+common=(numerics.endTime=2 output.fieldsEvery=2 "domain.size=8 3 3" "obstacle.center=2.5 1.5 1.5" ${RESTART_KEYS:-})
 run() { local np=$1; shift; "$mpirun" "${flags[@]}" -np "$np" "$exe" "$scene" "$@" >>"$work/log" 2>&1 || {
   cat "$work/log"; echo "FAIL: run $* failed"; exit 1; }; }
 run 1 "${common[@]}" output.dir="$work/whole"
