@@ -253,8 +253,15 @@ int runFlappingScene(int argc, char** argv, const FlappingSetup& setup) {
     pipeline.add(
         "ibm-forcing",
         ibmParameters.describe() + ", " + std::to_string(coupling.markerCount()) + " markers on the " + p,
-        [&](long) {
-            coupling.placeMarkers();
+        [&](long step) {
+            try {
+                coupling.placeMarkers();
+            } catch (const std::invalid_argument& e) {  // a marker's kernel support left the domain
+                const auto [lo, hi] = structure.strainRange();
+                throw Divergence(p + " strain |T - T0| / T0", std::max(-lo, hi), step,
+                                 "the " + p + ": " + e.what(),
+                                 "the structure inside the domain, watch.maxStrain = " + std::to_string(watch.maxStrain));
+            }
             ib->applyForcing();
         });
     pipeline.add(
@@ -331,29 +338,28 @@ int runFlappingScene(int argc, char** argv, const FlappingSetup& setup) {
         },
         probeEvery);
     std::unique_ptr<FieldWriter> fields;
-    if (fieldsEvery > 0) {
-        pipeline.add(
-            "fields", "velocity, vorticity, Q -> fields.xmf; " + p + " -> " + p + "_*.vtk",
-            [&](long step) {
-                if (!fields) {
-                    fields = std::make_unique<FieldWriter>(
-                        context.outputDir(), "fields", units.dx(),
-                        std::array<double, 3>{-box.back, -box.side, setup.sheet ? -box.span : 0.0});
-                    fields->restoreSteps(fieldSteps);
-                }
-                const double t = static_cast<double>(step) * dtStar;
-                FluidFields f = fluid->computeFields(units.fieldScales());
-                fields->beginStep(step, t);
-                fields->addVector("velocity", *f.velocity);
-                fields->addVector("vorticity", *f.vorticity);
-                fields->addScalar("Q", *f.qCriterion);
-                fields->endStep();
-                if (isMainRank())
-                    writeSurfaceVtk(context.outputPath(p + "_" + std::to_string(step) + ".vtk"),
-                                    structure.positions(), structure.ni(), structure.nj(), t);
-            },
-            fieldsEvery);
-    }
+    auto writeFields = [&](long step) {
+        if (!fields) {
+            fields = std::make_unique<FieldWriter>(
+                context.outputDir(), "fields", units.dx(),
+                std::array<double, 3>{-box.back, -box.side, setup.sheet ? -box.span : 0.0});
+            fields->restoreSteps(fieldSteps);
+        }
+        const double t = static_cast<double>(step) * dtStar;
+        FluidFields f = fluid->computeFields(units.fieldScales());
+        fields->beginStep(step, t);
+        fields->addVector("velocity", *f.velocity);
+        fields->addVector("vorticity", *f.vorticity);
+        fields->addScalar("Q", *f.qCriterion);
+        fields->endStep();
+        if (isMainRank())
+            writeSurfaceVtk(context.outputPath(p + "_" + std::to_string(step) + ".vtk"), structure.positions(),
+                            structure.ni(), structure.nj(), t);
+    };
+    if (fieldsEvery > 0)
+        pipeline.add("fields", "velocity, vorticity, Q -> fields.xmf; " + p + " -> " + p + "_*.vtk", writeFields,
+                     fieldsEvery);
+    context.onDivergence(writeFields);  // a last output for diagnosis
     context.enableCheckpoints(checkpointFromScene(scene), [&](const std::string& dir) {
         fluid->save(dir + "/fluid.dat");
         StateWriter state;  // filled alike on every rank (the marker forces are gathered)

@@ -36,3 +36,10 @@ pibm_flapping_test(flappingFlag flag
 pibm_flapping_test(flappingFilament filament
   "3\\. ibm-forcing[^\n]*markers on the filament[^\n]*\n +4\\. solid-update"
   KEYS numerics.resolution=16 numerics.endTime=25 CHECKS amplitude 0.2 10 strouhal 0.2325 0.3875)
+
+# The explicit solid far beyond its step limit trips the blow-up watch (issue 7), on 2 ranks.
+add_test(NAME blowUpWatch_explicitSolid
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/solidDivergence.sh $<TARGET_FILE:flappingFlag>
+                 ${PROJECT_SOURCE_DIR}/showCases/flappingFlag/flappingFlag.xml ${CMAKE_CURRENT_BINARY_DIR}/explicitDiverges
+                 ${PIBM_MPIEXEC} ${PIBM_MPIEXEC_FLAGS} -n 2)
+set_tests_properties(blowUpWatch_explicitSolid PROPERTIES PROCESSORS 2 TIMEOUT 120 LABELS "fsi;np2")
