@@ -1,6 +1,9 @@
 #!/usr/bin/env bash
-# benchmarks/stabilityMap.sh [build-dir] [cellsPerLength] [steps]: the full stability grid of issue 4
-# (tests/fsi/SheetInFlow.h) as a Markdown table on stdout; the table in docs/fsi.md comes from it.
+# benchmarks/stabilityMap.sh [build-dir] [cellsPerLength] [steps] [pointsPerCell] [latticeVelocity] [paper]:
+# the full stability grid of issue 4 (tests/fsi/SheetInFlow.h) as a Markdown table on stdout; the tables in
+# docs/fsi.md come from it. Run on 2 ranks (mpirun) when PIBM_NP is set, e.g. PIBM_NP=2.
 set -euo pipefail
 build=${1:-build}
-"$build/tests/fsi/fsiStabilityMap" "${2:-8}" "${3:-2000}"
+launch=()
+[ -n "${PIBM_NP:-}" ] && launch=(mpirun --allow-run-as-root -np "$PIBM_NP")
+"${launch[@]}" "$build/tests/fsi/fsiStabilityMap" "${2:-8}" "${3:-2000}" "${4:-1}" "${5:-0.05}" ${6:-}

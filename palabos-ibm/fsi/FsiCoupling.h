@@ -34,6 +34,7 @@
 #pragma once
 
 #include <array>
+#include <deque>
 #include <memory>
 #include <string>
 #include <vector>
@@ -74,10 +75,11 @@ public:
     FsiCoupling(const FsiCoupling&) = delete;
     FsiCoupling& operator=(const FsiCoupling&) = delete;
 
-    // Adds a structure (its own parameters and edges); marker body = its index. Before the first step.
+    // Adds a structure (its own parameters and edges); marker body = its index. Before the first step. The
+    // reference stays valid while the coupling lives (later add() calls do not move earlier structures).
     FlexibleStructure& add(const StructureSpec& spec);
-    std::vector<FlexibleStructure>& structures() { return structures_; }
-    const std::vector<FlexibleStructure>& structures() const { return structures_; }
+    std::deque<FlexibleStructure>& structures() { return structures_; }
+    const std::deque<FlexibleStructure>& structures() const { return structures_; }
 
     // The added mass m_a per unit area of a sheet (dimension 2), in rho_f L, or per unit length of a
     // filament (dimension 1, (dx / S)^2 rho_f), in rho_f L^2; 0 under the staggered scheme. A structure
@@ -112,7 +114,7 @@ private:
     ImmersedBoundary& ib_;
     LatticeFrame frame_;
     CouplingParameters parameters_;
-    std::vector<FlexibleStructure> structures_;
+    std::deque<FlexibleStructure> structures_;  // a deque: add() keeps the references it returned valid
     double time_ = 0.0;
 };
 

@@ -61,12 +61,26 @@ SheetOutcome runSheet(const SheetCase& c) {
     const auto start = std::chrono::steady_clock::now();
     try {
         FlexibleStructure& sheet = fsi.add(spec);
+        out.points = sheet.pointCount();
         const int trailing = sheet.index(spec.ni - 1, spec.nj / 2);
+        using Clock = std::chrono::steady_clock;
+        long released = 0;
+        double releasedSeconds = 0.0, solidSeconds = 0.0;
         for (long step = 1; step <= c.steps; ++step) {
+            const auto stepStart = Clock::now();
             fluid->collideAndStream();
             fsi.placeMarkers();
             ib->applyForcing();
+            const auto solidStart = Clock::now();
             fsi.updateStructures();
+            const auto stepEnd = Clock::now();
+            if (fsi.time() > c.releaseTime + 1e-12) {
+                ++released;
+                releasedSeconds += std::chrono::duration<double>(stepEnd - stepStart).count();
+                solidSeconds += std::chrono::duration<double>(stepEnd - solidStart).count();
+                out.releasedSecondsPerStep = releasedSeconds / static_cast<double>(released);
+                out.solidSecondsPerStep = solidSeconds / static_cast<double>(released);
+            }
             out.stepsRun = step;
             out.maxStrain = std::max(out.maxStrain, sheet.maxStrain());
             out.maxSpeed = std::max(out.maxSpeed, sheet.maxSpeed());

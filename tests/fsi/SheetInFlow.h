@@ -37,6 +37,11 @@ struct SheetOutcome {
     double maxFluidEnergy = 0.0;  // max mean |u|^2 / 2 / U^2 over the run
     double trailingEdgeY = 0.0;   // final transverse position of the trailing-edge midpoint, in L
     double secondsPerStep = 0.0;
+    // After the release (while the solid is stepped): wall seconds per step of the whole coupled step and
+    // of the solid update alone, and the solid's point count.
+    double releasedSecondsPerStep = 0.0;
+    double solidSecondsPerStep = 0.0;
+    int points = 0;
     bool stable() const { return finite && maxStrain < 0.05 && maxSpeed < 10.0 && maxFluidEnergy < 10.0; }
 };
 
