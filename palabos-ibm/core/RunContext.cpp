@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 #include "palabos-ibm/core/RunContext.h"
 
+#include <sys/resource.h>
+
 #include <mpi.h>
 
 #include <core/plbInit.h>
@@ -228,6 +230,18 @@ void RunContext::finish(const std::string& status) {
     summary_["wall_seconds"] =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
     summary_["cell_updates_per_second"] = loop > 0 ? cellsPerStep_ * static_cast<double>(steps_) / loop : 0.0;
+    // Peak resident memory (getrusage, kB on Linux): the largest rank's and the sum over the ranks.
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
+    double peak[2] = {static_cast<double>(usage.ru_maxrss) / 1024.0,
+                      static_cast<double>(usage.ru_maxrss) / 1024.0};
+    MPI_Allreduce(MPI_IN_PLACE, &peak[0], 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
+    MPI_Allreduce(MPI_IN_PLACE, &peak[1], 1, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+    summary_["peak_memory_mb"] = peak[0];
+    summary_["peak_memory_total_mb"] = peak[1];
+    int ranks = 1;
+    MPI_Comm_size(MPI_COMM_WORLD, &ranks);
+    summary_["ranks"] = ranks;
     summary_["status"] = interrupted_ && status == "completed" ? std::string("checkpointed") : status;
     summary_["last_step"] = lastStep_;
     writeSummary();

@@ -258,9 +258,9 @@ int runFlappingScene(int argc, char** argv, const FlappingSetup& setup) {
                 coupling.placeMarkers();
             } catch (const std::invalid_argument& e) {  // a marker's kernel support left the domain
                 const auto [lo, hi] = structure.strainRange();
-                throw Divergence(p + " strain |T - T0| / T0", std::max(-lo, hi), step,
-                                 "the " + p + ": " + e.what(),
-                                 "the structure inside the domain, watch.maxStrain = " + std::to_string(watch.maxStrain));
+                throw Divergence(
+                    p + " strain |T - T0| / T0", std::max(-lo, hi), step, "the " + p + ": " + e.what(),
+                    "the structure inside the domain, watch.maxStrain = " + std::to_string(watch.maxStrain));
             }
             ib->applyForcing();
         });
@@ -353,12 +353,12 @@ int runFlappingScene(int argc, char** argv, const FlappingSetup& setup) {
         fields->addScalar("Q", *f.qCriterion);
         fields->endStep();
         if (isMainRank())
-            writeSurfaceVtk(context.outputPath(p + "_" + std::to_string(step) + ".vtk"), structure.positions(),
-                            structure.ni(), structure.nj(), t);
+            writeSurfaceVtk(context.outputPath(p + "_" + std::to_string(step) + ".vtk"),
+                            structure.positions(), structure.ni(), structure.nj(), t);
     };
     if (fieldsEvery > 0)
-        pipeline.add("fields", "velocity, vorticity, Q -> fields.xmf; " + p + " -> " + p + "_*.vtk", writeFields,
-                     fieldsEvery);
+        pipeline.add("fields", "velocity, vorticity, Q -> fields.xmf; " + p + " -> " + p + "_*.vtk",
+                     writeFields, fieldsEvery);
     context.onDivergence(writeFields);  // a last output for diagnosis
     context.enableCheckpoints(checkpointFromScene(scene), [&](const std::string& dir) {
         fluid->save(dir + "/fluid.dat");
@@ -414,6 +414,10 @@ int runFlappingScene(int argc, char** argv, const FlappingSetup& setup) {
     summary["stable"] = Json(std::isfinite(energy) && energy < 10.0 && maxStrain < 0.05);
     const FlappingReference& ref = setup.reference;
     summary["reference"] = Json(ref.source);
+    summary["reference_strouhal"] = ref.strouhal;
+    summary["reference_amplitude"] = ref.amplitude;
+    summary["reference_drag"] = ref.drag;
+    summary["end_time"] = endTime;
     if (isMainRank())
         writeFlappingPlot(context.outputPath("trailing_edge.png"), times, edgeY, cycles, ref, p);
     context.log().info("St " + (enough ? std::to_string(1.0 / cycles.period) : std::string("-")) +

@@ -13,27 +13,28 @@ namespace pibm::test {
 struct SheetCase {
     double tension = 1000.0;  // phi*
     double bending = 1e-4;    // zeta*
-    double density = 1.0;     // rho*; tension and bending in the fluid scaling (phi+, zeta+; = the paper's at rho* = 1)
+    double density =
+        1.0;  // rho*; tension and bending in the fluid scaling (phi+, zeta+; = the paper's at rho* = 1)
     std::string coupling = "addedMass";  // staggered | addedMass
     bool explicitSolid = false;          // the paper's explicit solid scheme (needs rho* > 0)
     int cellsPerLength = 8;
     double pointsPerCell = 1.0;  // Lagrangian points per lattice spacing
-    double reynolds = 40.0;  // at 100 (tau = 0.512 at L = 8) the coarse fluid itself diverges by t ~ 7
+    double reynolds = 40.0;      // at 100 (tau = 0.512 at L = 8) the coarse fluid itself diverges by t ~ 7
     double latticeVelocity = 0.05;
     long steps = 2000;
-    double theta = 0.6;        // implicit solid: 1/2 midpoint .. 1 backward Euler (the showCases' 0.6)
-    bool warmStart = false;    // the immersed boundary's warm start (the showCases: off)
-    double releaseTime = 1.0;  // L/U held at rest while the flow develops
+    double theta = 0.6;            // implicit solid: 1/2 midpoint .. 1 backward Euler (the showCases' 0.6)
+    bool warmStart = false;        // the immersed boundary's warm start (the showCases: off)
+    double releaseTime = 1.0;      // L/U held at rest while the flow develops
     double addedMassFactor = 4.0;  // CouplingParameters' default
-    long printEvery = 0;       // > 0: a line of the trailing edge's state every so many steps
+    long printEvery = 0;           // > 0: a line of the trailing edge's state every so many steps
 };
 
 struct SheetOutcome {
-    bool finite = true;       // no NaN, no solver failure
-    std::string failure;      // what stopped the run, if anything
+    bool finite = true;   // no NaN, no solver failure
+    std::string failure;  // what stopped the run, if anything
     long stepsRun = 0;
-    double maxStrain = 0.0;   // max over the run of |T - T0| / T0
-    double maxSpeed = 0.0;    // max solid speed over the run, in U
+    double maxStrain = 0.0;       // max over the run of |T - T0| / T0
+    double maxSpeed = 0.0;        // max solid speed over the run, in U
     double maxFluidEnergy = 0.0;  // max mean |u|^2 / 2 / U^2 over the run
     double trailingEdgeY = 0.0;   // final transverse position of the trailing-edge midpoint, in L
     double secondsPerStep = 0.0;

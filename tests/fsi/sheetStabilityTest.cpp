@@ -18,9 +18,10 @@ void expectStable(const SheetCase& c) {
     const SheetOutcome o = runSheet(c);
     SCOPED_TRACE("phi* = " + std::to_string(c.tension) + ", zeta* = " + std::to_string(c.bending) +
                  ", rho* = " + std::to_string(c.density) + ": " + o.failure);
-    std::printf("phi* %g zeta* %g rho* %g: steps %ld strain %.4f speed %.3f energy %.3f y_te %.3f %.2f ms/step\n",
-                c.tension, c.bending, c.density, o.stepsRun, o.maxStrain, o.maxSpeed, o.maxFluidEnergy,
-                o.trailingEdgeY, 1e3 * o.secondsPerStep);
+    std::printf(
+        "phi* %g zeta* %g rho* %g: steps %ld strain %.4f speed %.3f energy %.3f y_te %.3f %.2f ms/step\n",
+        c.tension, c.bending, c.density, o.stepsRun, o.maxStrain, o.maxSpeed, o.maxFluidEnergy,
+        o.trailingEdgeY, 1e3 * o.secondsPerStep);
     EXPECT_TRUE(o.finite);
     EXPECT_EQ(o.stepsRun, c.steps);
     EXPECT_LT(o.maxStrain, 0.05);
@@ -39,7 +40,8 @@ TEST(SheetInFlow, AddedMassSchemeIsStableForEveryDensityRatio) {
 TEST(SheetInFlow, AddedMassSchemeIsStableAtTheBendingExtremes) {
     for (double zeta : {1e-8, 1e-2}) {
         SheetCase c;
-        c.bending = zeta;  // at phi* = 100 the sheet is soft: measured strain 6.9-8.2 %, elastic, not unstable
+        c.bending =
+            zeta;  // at phi* = 100 the sheet is soft: measured strain 6.9-8.2 %, elastic, not unstable
         c.tension = 1000.0;
         c.density = 1.0;
         expectStable(c);
@@ -52,7 +54,8 @@ TEST(SheetInFlow, ExplicitSolidBeyondItsStepLimitIsUnstable) {
     c.coupling = "staggered";
     c.steps = 500;
     const SheetOutcome o = runSheet(c);
-    std::printf("explicit phi* 1000: steps %ld strain %.3g (%s)\n", o.stepsRun, o.maxStrain, o.failure.c_str());
+    std::printf("explicit phi* 1000: steps %ld strain %.3g (%s)\n", o.stepsRun, o.maxStrain,
+                o.failure.c_str());
     EXPECT_FALSE(o.stable());
 }
 

@@ -29,7 +29,7 @@ int main(int argc, char** argv) {
     };
     const bool paperOnly = argc > 5 && std::string(argv[5]) == "paper";
     say("| scheme | phi* | zeta* | rho* | result | steps | max strain | max speed / U | ms / step | solid "
-                "us / point / step | solid share |\n");
+        "us / point / step | solid share |\n");
     say("|---|---|---|---|---|---|---|---|---|---|---|\n");
     struct Scheme {
         const char* name;
@@ -37,8 +37,9 @@ int main(int argc, char** argv) {
         bool explicitSolid;
         bool addedMass() const { return std::string(coupling) == "addedMass"; }
     };
-    for (const Scheme& s : {Scheme{"explicit", "staggered", true}, Scheme{"staggered+implicit", "staggered", false},
-                            Scheme{"addedMass+implicit", "addedMass", false}})
+    for (const Scheme& s :
+         {Scheme{"explicit", "staggered", true}, Scheme{"staggered+implicit", "staggered", false},
+          Scheme{"addedMass+implicit", "addedMass", false}})
         for (double phi : {100.0, 1000.0})
             for (double zeta : {1e-8, 1e-4, 1e-2})
                 for (double rho : {0.0, 0.01, 1.0, 10.0}) {
@@ -55,16 +56,17 @@ int main(int argc, char** argv) {
                     if (paperOnly && (!s.addedMass() || phi != 1000.0 || zeta != 1e-4)) continue;
                     if (s.explicitSolid && rho == 0.0) {
                         say("| %s | %g | %g | %g | n/a (needs drho > 0) | | | | | | |\n", s.name, phi, zeta,
-                                    rho);
+                            rho);
                         continue;
                     }
                     const pibm::test::SheetOutcome o = pibm::test::runSheet(c);
                     const double perPoint = o.points > 0 ? 1e6 * o.solidSecondsPerStep / o.points : 0.0;
-                    const double share =
-                        o.releasedSecondsPerStep > 0 ? 100.0 * o.solidSecondsPerStep / o.releasedSecondsPerStep : 0.0;
-                    say("| %s | %g | %g | %g | %s | %ld | %.3g | %.3g | %.2f | %.2f | %.1f %% |\n", s.name, phi,
-                                zeta, rho, o.stable() ? "stable" : "unstable", o.stepsRun, o.maxStrain, o.maxSpeed,
-                                1e3 * o.secondsPerStep, perPoint, share);
+                    const double share = o.releasedSecondsPerStep > 0
+                                             ? 100.0 * o.solidSecondsPerStep / o.releasedSecondsPerStep
+                                             : 0.0;
+                    say("| %s | %g | %g | %g | %s | %ld | %.3g | %.3g | %.2f | %.2f | %.1f %% |\n", s.name,
+                        phi, zeta, rho, o.stable() ? "stable" : "unstable", o.stepsRun, o.maxStrain,
+                        o.maxSpeed, 1e3 * o.secondsPerStep, perPoint, share);
                     std::fflush(stdout);
                 }
     return 0;

@@ -81,7 +81,8 @@ TEST(SeveralStructures, MirrorPairMovesAsMirrorImages) {
                           std::abs(xa(2, k) - xb(2, k))});
         moved = std::max(moved, std::abs(xa(1, k) - (0.5 + (xa(0, k)) * std::tan(0.1 * M_PI))));
     }
-    std::printf("mirror pair after 4 L/U: largest asymmetry %.3g L, largest deflection %.3g L\n", worst, moved);
+    std::printf("mirror pair after 4 L/U: largest asymmetry %.3g L, largest deflection %.3g L\n", worst,
+                moved);
     EXPECT_GT(moved, 0.01);  // the flags did move: the symmetry is not that of two resting sheets
     EXPECT_LT(worst, 1e-9);
 }
