@@ -99,8 +99,10 @@ double relativePercent(double value, double reference) {
 }
 
 // Richardson extrapolation from three grids h1 < h2 < h3 (values f1, f2, f3): the order p solving
-// (f3 - f2) / (f2 - f1) = (h3^p - h2^p) / (h2^p - h1^p) by bisection on [0.2, 6], and the limit
-// f1 - (f2 - f1) h1^p / (h2^p - h1^p). False unless the differences have the same sign (monotone).
+// (f3 - f2) / (f2 - f1) = (h3^p - h2^p) / (h2^p - h1^p) by bisection on [0.5, 4], and the limit
+// f1 - (f2 - f1) h1^p / (h2^p - h1^p). False unless the differences have the same sign (monotone) and the
+// order lies in [0.5, 4]: outside it the grids are not in the asymptotic range, and an extrapolation with
+// a tiny order would run far off (the finest grid is the reference then).
 bool richardson(double h1, double h2, double h3, double f1, double f2, double f3, double& limit,
                 double& order) {
     const double d21 = f2 - f1, d32 = f3 - f2;
@@ -109,7 +111,7 @@ bool richardson(double h1, double h2, double h3, double f1, double f2, double f3
     auto g = [&](double p) {
         return (std::pow(h3, p) - std::pow(h2, p)) / (std::pow(h2, p) - std::pow(h1, p)) - ratio;
     };
-    double lo = 0.2, hi = 6.0;
+    double lo = 0.5, hi = 4.0;
     if (g(lo) * g(hi) > 0.0) return false;
     for (int i = 0; i < 100; ++i) {
         const double mid = 0.5 * (lo + hi);
@@ -276,11 +278,12 @@ int main(int argc, char** argv) {
     md << "\n";
     for (const std::string& s : showCases) {
         const Converged& c = converged[s];
-        md << "- " << s << ": grid-converged St " << format(c.st, 4) << ", A/L " << format(c.amplitude, 3)
-           << (c.extrapolated ? " (Richardson from the three finest grids"
-                              : " (the finest grid; no extrapolation")
-           << "), observed order in St " << format(c.stOrder, 2) << ", in A/L " << format(c.amplitudeOrder, 2)
-           << "\n";
+        auto order = [](double p) { return std::isfinite(p) ? format(p, 2) : std::string("none in [0.5, 4]"); };
+        md << "- " << s << ": grid-converged St " << format(c.st, 4)
+           << (c.extrapolated ? " (Richardson, three finest grids)" : " (the finest grid)") << ", A/L "
+           << format(c.amplitude, 3)
+           << (std::isfinite(c.amplitudeOrder) ? " (Richardson, three finest grids)" : " (the finest grid)")
+           << "; observed order in St " << order(c.stOrder) << ", in A/L " << order(c.amplitudeOrder) << "\n";
     }
     pibm::writeFileAtomically(out + "/accuracy-cost.md", md.str());
 
