@@ -11,7 +11,9 @@
         <les>false</les>
     </fluid>
     <obstacle>
-        <shape>cylinder</shape>         <!-- cylinder (across a periodic span) | sphere -->
+        <shape>cylinder</shape>         <!-- cylinder (across a periodic span) | sphere | stl | impeller -->
+        <!-- shape stl: <file>cube.stl</file> (from the working directory, else beside this file) and
+             <stlLength>0</stlLength> (file units that make one D; 0: the largest bounding-box extent) -->
     </obstacle>
     <domain>
         <upstream>8</upstream>          <!-- D -->
@@ -19,6 +21,8 @@
         <width>20</width>               <!-- D: blockage 5 % -->
         <span>4</span>                  <!-- cylinder span, cells -->
         <lateral>velocity</lateral>     <!-- velocity (far field U) | periodic -->
+        <outlet>outflow</outlet>        <!-- outflow (zero gradient) | pressure (fixed density; use a sponge) -->
+        <sponge>0</sponge>              <!-- viscosity sponge before the outlet, D -->
     </domain>
     <ibm>
         <iterations>5</iterations>
