@@ -134,6 +134,10 @@ Json CheckpointStore::readState(const std::string& checkpointDir) {
     return readJson(checkpointDir, "state.json");
 }
 
+long CheckpointStore::savedStep(const std::string& checkpointDir) {
+    return static_cast<long>(readState(checkpointDir).at("step").asNumber());
+}
+
 Json CheckpointStore::readJson(const std::string& checkpointDir, const std::string& file) {
     const fs::path path = fs::path(checkpointDir) / file;
     try {

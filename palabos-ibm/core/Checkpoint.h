@@ -46,6 +46,7 @@ public:
     // The folder of `spec` ("latest" or a path); a SceneError on key checkpoint.restart if none.
     std::string resolve(const std::string& spec, const Scene& scene) const;
     static Json readState(const std::string& checkpointDir);
+    static long savedStep(const std::string& checkpointDir);  // the step the checkpoint holds
     // Another JSON file of the checkpoint's payload; std::runtime_error naming it when absent or malformed.
     static Json readJson(const std::string& checkpointDir, const std::string& file);
 

@@ -196,6 +196,23 @@ std::string RunContext::restartCheckpoint() const {
     return dir;
 }
 
+long RunContext::resume(const std::string& checkpointDir, const std::vector<std::string>& seriesFiles) {
+    const long next = CheckpointStore::savedStep(checkpointDir) + 1;
+    onMainRankThenShare([&] {
+        for (const std::string& file : seriesFiles)
+            std::filesystem::copy_file(checkpointDir + "/" + file, outputPath(file),
+                                       std::filesystem::copy_options::overwrite_existing);
+    });
+    summary_["restarted_from"] = checkpointDir;
+    log_.info("restarting from " + checkpointDir + " at step " + std::to_string(next));
+    return next;
+}
+
+void RunContext::keepSeries(const std::string& checkpointDir, const std::vector<std::string>& seriesFiles) const {
+    for (const std::string& file : seriesFiles)
+        std::filesystem::copy_file(outputPath(file), checkpointDir + "/" + file);
+}
+
 void RunContext::writeCheckpoint(long step) {
     Json state = Json::object();
     state["time_steps_run_in_this_job"] = steps_;

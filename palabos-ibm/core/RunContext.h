@@ -9,6 +9,7 @@
 #include <chrono>
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "palabos-ibm/core/Checkpoint.h"
 #include "palabos-ibm/core/StagePipeline.h"
@@ -52,6 +53,11 @@ public:
     void enableCheckpoints(const CheckpointPolicy& policy, std::function<void(const std::string& dir)> save);
     // The checkpoint folder named by checkpoint.restart ("latest" or a path), or "" for a fresh run.
     std::string restartCheckpoint() const;
+    // Collective. The bookkeeping of every restart: the series files (CSV) come back from the checkpoint
+    // into the output folder, the summary records restarted_from, the log says so. Returns the next step.
+    long resume(const std::string& checkpointDir, const std::vector<std::string>& seriesFiles);
+    // Main rank, inside a checkpoint's save: copies the output folder's series files into the checkpoint.
+    void keepSeries(const std::string& checkpointDir, const std::vector<std::string>& seriesFiles) const;
     // The step the run stopped at (the last one run).
     long lastStep() const { return lastStep_; }
     bool interrupted() const { return interrupted_; }

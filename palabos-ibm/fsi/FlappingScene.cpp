@@ -292,14 +292,7 @@ int runFlappingScene(int argc, char** argv, const FlappingSetup& setup) {
         maxStrain = state.getValue("probes.maxStrain");
         state.finish();
         fieldSteps = xdmfStepsFromJson(CheckpointStore::readJson(restart, "fields.json"));
-        firstStep = static_cast<long>(CheckpointStore::readState(restart).at("step").asNumber()) + 1;
-        onMainRankThenShare([&] {
-            for (const std::string& file : seriesFiles)
-                std::filesystem::copy_file(restart + "/" + file, context.outputPath(file),
-                                           std::filesystem::copy_options::overwrite_existing);
-        });
-        context.summary()["restarted_from"] = restart;
-        context.log().info("restarting from " + restart + " at step " + std::to_string(firstStep));
+        firstStep = context.resume(restart, seriesFiles);
     }
     std::unique_ptr<CsvSeries> edgeSeries, forceSeries, structureSeries;
     if (!dryRun) {
@@ -375,8 +368,7 @@ int runFlappingScene(int argc, char** argv, const FlappingSetup& setup) {
             state.save(dir + "/state.bin");
             writeFileAtomically(dir + "/fields.json",
                                 xdmfStepsToJson(fields ? fields->steps() : fieldSteps).dump(1) + "\n");
-            for (const std::string& file : seriesFiles)
-                std::filesystem::copy_file(context.outputPath(file), dir + "/" + file);
+            context.keepSeries(dir, seriesFiles);
         });
     });
     if (dryRun) {

@@ -23,6 +23,7 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <memory>
 #include <stdexcept>
@@ -140,13 +141,15 @@ public:
         if (series) series->flush();
         onMainRankThenShare([&] {
             state.save(dir + "/state.bin");
-            std::filesystem::copy_file(context_.outputPath(seriesFile_), dir + "/" + seriesFile_);
+            context_.keepSeries(dir, {seriesFile_});
         });
     }
 
-    // Restores what save() wrote; `markers` are the markers at the saved step. Returns the next step.
-    long restore(const std::string& dir, std::vector<Marker> markers,
+    // Restores what save() wrote; `markersAt(step)` gives the markers at the saved step. Returns the next step.
+    long restore(const std::string& dir, const std::function<std::vector<Marker>(long)>& markersAt,
                  std::map<std::string, std::vector<double>>& samples) const {
+        const long next = context_.resume(dir, {seriesFile_});
+        std::vector<Marker> markers = markersAt(next - 1);
         fluid_.load(dir + "/fluid.dat");
         StateReader state(dir + "/state.bin");
         std::vector<Vec3> g(markers.size());
@@ -155,13 +158,6 @@ public:
         ib_.restoreMarkers(std::move(markers));
         for (auto& [name, values] : samples) values = state.get("samples." + name);
         state.finish();
-        onMainRankThenShare([&] {
-            std::filesystem::copy_file(dir + "/" + seriesFile_, context_.outputPath(seriesFile_),
-                                       std::filesystem::copy_options::overwrite_existing);
-        });
-        context_.summary()["restarted_from"] = dir;
-        const long next = static_cast<long>(CheckpointStore::readState(dir).at("step").asNumber()) + 1;
-        context_.log().info("restarting from " + dir + " at step " + std::to_string(next));
         return next;
     }
 
@@ -218,9 +214,13 @@ int runImpeller(RunContext& context, bool dryRun) {
     std::map<std::string, std::vector<double>> samples{{"step", {}}, {"torque", {}}};
     long firstStep = 1;
     if (!restart.empty() && !dryRun) {
-        const long saved = static_cast<long>(CheckpointStore::readState(restart).at("step").asNumber());
-        markers = markersAt(bodies, static_cast<double>(saved));  // the phase of the saved step
-        firstStep = checkpoint.restore(restart, markers, samples);
+        firstStep = checkpoint.restore(
+            restart,
+            [&](long saved) {  // the phase of the saved step
+                markers = markersAt(bodies, static_cast<double>(saved));
+                return markers;
+            },
+            samples);
     }
 
     context.summary()["domain_cells"] = Json(fluid->cellCount());
@@ -420,7 +420,8 @@ int run(int argc, char** argv) {
     const RigidCheckpoint checkpoint(context, *fluid, *ib, "forces.csv");
     std::map<std::string, std::vector<double>> samples{{"t", {}}, {"cd", {}}, {"cl", {}}, {"slip", {}}};
     long firstStep = 1;
-    if (!restart.empty() && !dryRun) firstStep = checkpoint.restore(restart, markers, samples);
+    if (!restart.empty() && !dryRun)
+        firstStep = checkpoint.restore(restart, [&](long) { return markers; }, samples);
     const double area = cylinder ? n * static_cast<double>(nz) : frontal * n * n;
     const double dynamicLoad = 0.5 * uLattice * uLattice * area;
 

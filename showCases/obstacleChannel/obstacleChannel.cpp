@@ -133,13 +133,7 @@ int run(int argc, char** argv) {
     long firstStep = 1;
     if (!restart.empty() && !dryRun) {
         fluid->load(restart + "/fluid.dat");
-        firstStep = static_cast<long>(CheckpointStore::readState(restart).at("step").asNumber()) + 1;
-        onMainRankThenShare([&] {
-            std::filesystem::copy_file(restart + "/diagnostics.csv", context.outputPath("diagnostics.csv"),
-                                       std::filesystem::copy_options::overwrite_existing);
-        });
-        context.summary()["restarted_from"] = restart;
-        context.log().info("restarting from " + restart + " at step " + std::to_string(firstStep));
+        firstStep = context.resume(restart, {"diagnostics.csv"});
     }
     context.summary()["domain_cells"] = Json(fluid->cellCount());
     context.summary()["obstacle_solid_nodes"] = Json(fluid->countSolidNodes(inside));
@@ -187,9 +181,7 @@ int run(int argc, char** argv) {
     context.enableCheckpoints(checkpointFromScene(scene), [&](const std::string& dir) {
         fluid->save(dir + "/fluid.dat");
         if (series) series->flush();
-        onMainRankThenShare([&] {
-            std::filesystem::copy_file(context.outputPath("diagnostics.csv"), dir + "/diagnostics.csv");
-        });
+        onMainRankThenShare([&] { context.keepSeries(dir, {"diagnostics.csv"}); });
     });
     if (dryRun) {
         context.log().info(pipeline.listing());

@@ -4,7 +4,7 @@ target_link_libraries(pibm_sheet_in_flow PUBLIC palabos_ibm PRIVATE pibm_warning
 pibm_add_test(fsiSheetTests SOURCES sheetStabilityTest.cpp $<TARGET_OBJECTS:pibm_sheet_in_flow> LABELS physics fsi TIMEOUT 400)
 
 pibm_add_test(fsiUnitTests SOURCES flappingCyclesTest.cpp LABELS fsi)
-pibm_add_test(fsiSeveralStructuresTests SOURCES twoStructuresTest.cpp NP 1 2 LABELS physics fsi)
+pibm_add_test(fsiSeveralStructuresTests SOURCES twoStructuresTest.cpp $<TARGET_OBJECTS:pibm_sheet_in_flow> NP 1 2 LABELS physics fsi)
 
 # The full stability grid (benchmarks/stabilityMap.sh), not a test.
 add_executable(fsiStabilityMap stabilityMap.cpp $<TARGET_OBJECTS:pibm_sheet_in_flow>)

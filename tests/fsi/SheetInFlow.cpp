@@ -14,6 +14,22 @@
 
 namespace pibm::test {
 
+StructureSpec pinnedSheetSpec(const std::string& name, int points, double angle, const DimensionalSolid& solid,
+                              double theta) {
+    StructureSpec spec;
+    spec.name = name;
+    spec.ni = spec.nj = points;
+    spec.spacing = 1.0 / (points - 1);
+    spec.e1 = {std::cos(angle), std::sin(angle), 0.0};
+    spec.e2 = {0.0, 0.0, 1.0};
+    spec.density = solid.density;
+    spec.tension = spec.shear = solid.tension;
+    spec.bending = solid.bending;
+    spec.edges.iMin = EdgeCondition::Fixed;
+    spec.theta = theta;
+    return spec;
+}
+
 SheetOutcome runSheet(const SheetCase& c) {
     const double n = c.cellsPerLength, u = c.latticeVelocity;
     const UnitConverter units = UnitConverter::fromReynolds(c.reynolds, n, u);
@@ -42,19 +58,9 @@ SheetOutcome runSheet(const SheetCase& c) {
 
     const DimensionalSolid solid =
         dimensionalSolid(SolidScaling::Fluid, c.density, c.tension, c.bending, 0.0);
-    StructureSpec spec;
-    spec.name = "sheet";
-    spec.ni = spec.nj = static_cast<int>(std::lround(c.pointsPerCell * n)) + 1;
-    spec.spacing = 1.0 / (spec.ni - 1);
-    const double angle = 0.1 * M_PI;
-    spec.e1 = {std::cos(angle), std::sin(angle), 0.0};
-    spec.e2 = {0.0, 0.0, 1.0};
-    spec.density = solid.density;
-    spec.tension = spec.shear = solid.tension;
-    spec.bending = solid.bending;
-    spec.edges.iMin = EdgeCondition::Fixed;
+    StructureSpec spec =
+        pinnedSheetSpec("sheet", static_cast<int>(std::lround(c.pointsPerCell * n)) + 1, 0.1 * M_PI, solid, c.theta);
     spec.explicitScheme = c.explicitSolid;
-    spec.theta = c.theta;
     spec.thickness = 1.0;
 
     SheetOutcome out;

@@ -15,6 +15,7 @@
 #include "palabos-ibm/fsi/FsiCoupling.h"
 #include "palabos-ibm/ibm/ImmersedBoundary.h"
 #include "palabos-ibm/solid/SolidScaling.h"
+#include "SheetInFlow.h"
 
 namespace pibm {
 namespace {
@@ -46,19 +47,8 @@ TEST(SeveralStructures, MirrorPairMovesAsMirrorImages) {
 
     const DimensionalSolid solid = dimensionalSolid(SolidScaling::Fluid, 1.0, 1000.0, 1e-4, 0.0);
     auto flag = [&](const char* name, double side) {
-        StructureSpec spec;
-        spec.name = name;
-        spec.ni = spec.nj = 9;
-        spec.spacing = 1.0 / 8.0;
-        const double angle = side * 0.1 * M_PI;
+        StructureSpec spec = test::pinnedSheetSpec(name, 9, side * 0.1 * M_PI, solid, 0.6);
         spec.origin = {0.0, side * 0.5, -0.5};
-        spec.e1 = {std::cos(angle), std::sin(angle), 0.0};
-        spec.e2 = {0.0, 0.0, 1.0};
-        spec.density = solid.density;
-        spec.tension = spec.shear = solid.tension;
-        spec.bending = solid.bending;
-        spec.edges.iMin = EdgeCondition::Fixed;
-        spec.theta = 0.6;
         return spec;
     };
     FlexibleStructure& a = fsi.add(flag("upper", 1.0));
