@@ -208,7 +208,8 @@ long RunContext::resume(const std::string& checkpointDir, const std::vector<std:
     return next;
 }
 
-void RunContext::keepSeries(const std::string& checkpointDir, const std::vector<std::string>& seriesFiles) const {
+void RunContext::keepSeries(const std::string& checkpointDir,
+                            const std::vector<std::string>& seriesFiles) const {
     for (const std::string& file : seriesFiles)
         std::filesystem::copy_file(outputPath(file), checkpointDir + "/" + file);
 }

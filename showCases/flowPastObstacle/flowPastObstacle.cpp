@@ -3,7 +3,8 @@
 // across a thin periodic span (quasi-2D) or a sphere. Lengths in D, times in D/U. Inflow at x = 0
 // (velocity U), outflow at x = L, lateral faces far-field (velocity U) or periodic. Writes forces.csv
 // (C_D, C_L, slip per sample) and summary.json: drag_coefficient, lift_coefficient (means over the
-// settled part), strouhal (null without shedding), wake_length (D, from the centre line at the end),
+// settled part), strouhal (null without shedding), wake_length (D, from the centre line at the end,
+// measured from the surface, not from the markers when obstacle.retraction moves them inside),
 // slip_residual, blockage, and the stage costs.
 //
 // obstacle.shape = stl: the surface of obstacle.file (ASCII or binary STL; a relative path from the working
@@ -67,6 +68,12 @@ SceneSchema flowPastObstacleSchema() {
         .atLeast(0)
         .byDefault("0")
         .describe("file units that make one D (0: the surface's largest bounding-box extent)");
+    schema.real("obstacle.retraction")
+        .atLeast(0)
+        .byDefault("0")
+        .describe(
+            "markers this many lattice spacings inside the surface (cylinder, sphere): offsets the "
+            "diffuse interface's thickening (about 0.45 dx for peskin4, Breugem 2012)");
     schema.real("domain.upstream").greaterThan(1).byDefault("8").describe("inflow to obstacle centre, in D");
     schema.real("domain.downstream")
         .greaterThan(1)
@@ -145,7 +152,8 @@ public:
         });
     }
 
-    // Restores what save() wrote; `markersAt(step)` gives the markers at the saved step. Returns the next step.
+    // Restores what save() wrote; `markersAt(step)` gives the markers at the saved step. Returns the next
+    // step.
     long restore(const std::string& dir, const std::function<std::vector<Marker>(long)>& markersAt,
                  std::map<std::string, std::vector<double>>& samples) const {
         const long next = context_.resume(dir, {seriesFile_});
@@ -345,6 +353,15 @@ int run(int argc, char** argv) {
             scene.real("obstacle.stlLength") > 0.0 ? scene.real("obstacle.stlLength") : stl.largestExtent();
         stlScale = n / length;
     }
+    const double retraction = scene.real("obstacle.retraction");
+    if (retraction > 0.0 && shape != "cylinder" && shape != "sphere")
+        throw scene.error("obstacle.retraction",
+                          "applies only to obstacle.shape = cylinder or sphere (here " + shape + ")",
+                          "0, or a cylinder or sphere");
+    if (retraction >= 0.25 * n)
+        throw scene.error("obstacle.retraction",
+                          "is at least a quarter of the diameter (" + std::to_string(n) + " cells)",
+                          "a fraction of a lattice spacing, below D / 4");
     // Half the obstacle's extent along x, y, z, in D.
     Vec3 halfExtent{0.5, 0.5, 0.5};
     if (shape == "stl")
@@ -408,9 +425,9 @@ int run(int argc, char** argv) {
     std::vector<RigidBody> bodies;
     std::vector<SurfacePoint> surface;
     if (cylinder)
-        surface = cylinderSurface(radius, static_cast<double>(nz), spacing);
+        surface = cylinderSurface(radius - retraction, static_cast<double>(nz), spacing);
     else if (shape == "sphere")
-        surface = sphereSurface(radius, spacing);
+        surface = sphereSurface(radius - retraction, spacing);
     else
         surface = stlSurface(stlPath, stlScale, stl.center(), spacing);
     bodies.emplace_back(shape, std::move(surface), center, PrescribedMotion{});
@@ -421,13 +438,15 @@ int run(int argc, char** argv) {
     std::map<std::string, std::vector<double>> samples{{"t", {}}, {"cd", {}}, {"cl", {}}, {"slip", {}}};
     long firstStep = 1;
     if (!restart.empty() && !dryRun)
-        firstStep = checkpoint.restore(restart, [&](long) { return markers; }, samples);
+        firstStep = checkpoint.restore(
+            restart, [&](long) { return markers; }, samples);
     const double area = cylinder ? n * static_cast<double>(nz) : frontal * n * n;
     const double dynamicLoad = 0.5 * uLattice * uLattice * area;
 
     context.summary()["domain_cells"] = Json(fluid->cellCount());
     context.summary()["markers"] = Json(static_cast<long>(markers.size()));
     context.summary()["blockage"] = blockage;
+    context.summary()["retraction"] = retraction;
     context.summary()["ibm"] = Json(ibmParameters.describe());
 
     StagePipeline& pipeline = context.pipeline();

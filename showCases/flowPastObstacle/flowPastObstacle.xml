@@ -12,6 +12,8 @@
     </fluid>
     <obstacle>
         <shape>cylinder</shape>         <!-- cylinder (across a periodic span) | sphere | stl | impeller -->
+        <retraction>0</retraction>      <!-- markers this many dx inside the surface (cylinder, sphere); the
+                                             diffuse wall sits about 0.85 dx out (peskin4, docs/ibm.md) -->
         <!-- shape stl: <file>cube.stl</file> (from the working directory, else beside this file) and
              <stlLength>0</stlLength> (file units that make one D; 0: the largest bounding-box extent) -->
     </obstacle>

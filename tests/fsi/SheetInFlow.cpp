@@ -14,8 +14,8 @@
 
 namespace pibm::test {
 
-StructureSpec pinnedSheetSpec(const std::string& name, int points, double angle, const DimensionalSolid& solid,
-                              double theta) {
+StructureSpec pinnedSheetSpec(const std::string& name, int points, double angle,
+                              const DimensionalSolid& solid, double theta) {
     StructureSpec spec;
     spec.name = name;
     spec.ni = spec.nj = points;
@@ -58,8 +58,8 @@ SheetOutcome runSheet(const SheetCase& c) {
 
     const DimensionalSolid solid =
         dimensionalSolid(SolidScaling::Fluid, c.density, c.tension, c.bending, 0.0);
-    StructureSpec spec =
-        pinnedSheetSpec("sheet", static_cast<int>(std::lround(c.pointsPerCell * n)) + 1, 0.1 * M_PI, solid, c.theta);
+    StructureSpec spec = pinnedSheetSpec("sheet", static_cast<int>(std::lround(c.pointsPerCell * n)) + 1,
+                                         0.1 * M_PI, solid, c.theta);
     spec.explicitScheme = c.explicitSolid;
     spec.thickness = 1.0;
 

@@ -18,8 +18,8 @@ namespace pibm::test {
 
 // A square sheet of side L with n x n points, its edge i = 0 pinned, inclined by `angle` (radians) to the
 // stream about z, with the solid's density, tension (= shear) and bending, and the implicit scheme's theta.
-StructureSpec pinnedSheetSpec(const std::string& name, int points, double angle, const DimensionalSolid& solid,
-                              double theta);
+StructureSpec pinnedSheetSpec(const std::string& name, int points, double angle,
+                              const DimensionalSolid& solid, double theta);
 
 struct SheetCase {
     double tension = 1000.0;  // phi*

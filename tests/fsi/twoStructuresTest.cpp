@@ -11,11 +11,11 @@
 #include <algorithm>
 #include <cmath>
 
+#include "SheetInFlow.h"
 #include "palabos-ibm/fluid/Fluid.h"
 #include "palabos-ibm/fsi/FsiCoupling.h"
 #include "palabos-ibm/ibm/ImmersedBoundary.h"
 #include "palabos-ibm/solid/SolidScaling.h"
-#include "SheetInFlow.h"
 
 namespace pibm {
 namespace {

@@ -97,3 +97,11 @@ pibm_bad_stl(stlTooLarge "domain.upstream.*obstacle" obstacle.file=cube.stl obst
 add_test(NAME stages_flowPastObstacleStl COMMAND ${fpo} ${fpoScene} obstacle.shape=stl obstacle.file=cube.stl --dry-run)
 set_tests_properties(stages_flowPastObstacleStl PROPERTIES TIMEOUT 60 PASS_REGULAR_EXPRESSION
   "2\\. blow-up-watch[^\n]*\n +3\\. ibm-forcing +MDF l = 5, peskin4 kernel, Guo forcing, [0-9]+ markers")
+pibm_add_test(ibmWallOffsetTests SOURCES wallOffsetTest.cpp LABELS physics)
+
+# obstacle.retraction: only for the analytic shapes, and a fraction of the diameter.
+pibm_bad_stl(retractionOnStl "obstacle.retraction.*cylinder or sphere" obstacle.file=cube.stl obstacle.retraction=0.5)
+add_test(NAME badInput_retractionTooLarge
+         COMMAND bash ${PROJECT_SOURCE_DIR}/tests/mpi/badInput.sh ${fpo} ${CMAKE_CURRENT_BINARY_DIR}/bad_retraction
+                 "obstacle.retraction.*quarter of the diameter" @${fpoScene} obstacle.retraction=3)
+set_tests_properties(badInput_retractionTooLarge PROPERTIES TIMEOUT 60)
