@@ -18,7 +18,8 @@
 # Environment: FILAMENT_RESOLUTIONS, FLAG_RESOLUTIONS (the sweeps), FILAMENT_BASE, FLAG_BASE (the baselines'
 # resolution), FILAMENT_END, FLAG_END (end times in L/U, default 30), BEST (settings swept over the
 # resolution after the one-axis runs, default 2).
-# Resumable: a run whose summary.json says "completed" is reused, anything else is run again.
+# Resumable: a run whose summary.json says "completed" or "diverged" (the watch's verdict is a result) is
+# reused; anything else (killed, crashed, still "running") is run again.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 quick=0 build=$root/build out=$root/results/accuracyCost np=$(nproc 2>/dev/null || echo 2)
@@ -43,14 +44,14 @@ run() {
   local group=$1 name=$2 showCase=$3 resolution=$4; shift 4
   local dir=$out/runs/$name
   printf '%s\t%s\t%s\t%s\t%s\t%s\n' "$group" "$name" "$showCase" "$resolution" "$*" "$dir" >>"$list"
-  if [ -f "$dir/summary.json" ] && grep -q '"status": "completed"' "$dir/summary.json"; then
+  if [ -f "$dir/summary.json" ] && grep -Eq '"status": "(completed|diverged)"' "$dir/summary.json"; then
     echo "reused   $name"; return 0
   fi
   rm -rf "$dir"
   local start=$SECONDS
   if mpirun "${mpiflags[@]}" -np "$np" "$build/showCases/$showCase/$showCase" \
       "$root/showCases/$showCase/$showCase.xml" numerics.resolution="$resolution" "$@" output.fieldsEvery=0 \
-      output.dir="$dir" >"$out/runs/$name.log" 2>&1; then
+      output.dir="$dir" >"$out/runs/$name.log" 2>&1 </dev/null; then  # mpirun would eat the caller's stdin
     echo "ran      $name ($((SECONDS - start)) s)"
   else
     echo "FAILED   $name (exit $?, $((SECONDS - start)) s; the row records its status; log: $out/runs/$name.log)"

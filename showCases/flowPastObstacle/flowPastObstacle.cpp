@@ -4,7 +4,8 @@
 // (velocity U), outflow at x = L, lateral faces far-field (velocity U) or periodic. Writes forces.csv
 // (C_D, C_L, slip per sample) and summary.json: drag_coefficient, lift_coefficient (means over the
 // settled part), strouhal (null without shedding), wake_length (D, from the centre line at the end,
-// measured from the surface, not from the markers when obstacle.retraction moves them inside),
+// measured from the surface, not from the markers when obstacle.retraction moves them inside; the
+// profile it is read from is centreline.csv),
 // slip_residual, blockage, and the stage costs.
 //
 // obstacle.shape = stl: the surface of obstacle.file (ASCII or binary STL; a relative path from the working
@@ -514,6 +515,11 @@ int run(int argc, char** argv) {
     const std::vector<Vec3> u1 = fluid->velocities(plb::Box3D(0, nx - 1, y1, y1, zc, zc));
     for (std::size_t i = 0; i < u.size(); ++i)
         for (int a = 0; a < 3; ++a) u[i][a] = 0.5 * (u[i][a] + u1[i][a]);
+    {  // the centre-line profile at the end: x from the obstacle's centre and u, in D and U
+        CsvSeries line(context.outputPath("centreline.csv"), {"x", "u_x", "u_y"}, CsvSeries::Mode::Create);
+        for (std::size_t i = 0; i < u.size(); ++i)
+            line.append({(static_cast<double>(i) - center[0]) / n, u[i][0] / uLattice, u[i][1] / uLattice});
+    }
     const auto rear = static_cast<plb::plint>(std::ceil(center[0] + radius));
     double wake = 0.0;
     if (st == 0.0) {
