@@ -74,7 +74,7 @@ SceneSchema flowPastObstacleSchema() {
         .byDefault("0")
         .describe(
             "markers this many lattice spacings inside the surface (cylinder, sphere): offsets the "
-            "diffuse interface's thickening (about 0.45 dx for peskin4, Breugem 2012)");
+            "diffuse interface's thickening (measured 0.85 dx for peskin4 at tau 0.56: docs/ibm.md)");
     schema.real("domain.upstream").greaterThan(1).byDefault("8").describe("inflow to obstacle centre, in D");
     schema.real("domain.downstream")
         .greaterThan(1)

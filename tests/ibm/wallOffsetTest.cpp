@@ -81,10 +81,11 @@ CouetteResult couette(DeltaKernel kernel, double tau, double y0, double h, int i
     // Fit u = a (y - yc) over the nodes more than 3 dx from either plane, between them.
     const std::vector<Vec3> u = fluid->velocities(plb::Box3D(0, 0, 0, ny - 1, 0, 0));
     const double yc = y0 + 0.5 * h;
+    const auto inGap = [&](double yy) { return yy >= y0 + 3.0 && yy <= y0 + h - 3.0; };
     double sxy = 0.0, sxx = 0.0;
     for (plb::plint y = 0; y < ny; ++y) {
         const double yy = static_cast<double>(y);
-        if (yy < y0 + 3.0 || yy > y0 + h - 3.0) continue;
+        if (!inGap(yy)) continue;
         sxy += (yy - yc) * u[static_cast<std::size_t>(y)][0];
         sxx += (yy - yc) * (yy - yc);
     }
@@ -94,7 +95,7 @@ CouetteResult couette(DeltaKernel kernel, double tau, double y0, double h, int i
     r.offset = 0.5 * (h - hEffective);
     for (plb::plint y = 0; y < ny; ++y) {
         const double yy = static_cast<double>(y);
-        if (yy < y0 + 3.0 || yy > y0 + h - 3.0) continue;
+        if (!inGap(yy)) continue;
         r.residual =
             std::max(r.residual, std::abs(u[static_cast<std::size_t>(y)][0] - slope * (yy - yc)) / U);
     }
