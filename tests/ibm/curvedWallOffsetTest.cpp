@@ -1,0 +1,143 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// Where the diffuse immersed boundary puts a curved wall: circular Couette flow between coaxial marker
+// cylinders, the curved counterpart of wallOffsetTest.cpp's plane Couette flow.
+// A periodic box, a thin periodic span; an inner cylinder of nominal radius R1 turns at Omega, an outer one
+// of radius R2 is at rest. Both walls are thick (4 rings 1 dx apart, extending away from the gap, the fluid
+// behind them carried along as inside a solid), like flowPastObstacle's cylinder when it is seen from its
+// wake. The steady azimuthal flow between them solves the Navier-Stokes equations exactly as
+// u_theta(r) = A r + B / r (Landau & Lifshitz, Fluid Mechanics, section 18). The fit of A and B over the
+// gap's nodes gives the effective radii: u_theta(R1e) = Omega R1e and u_theta(R2e) = 0, so
+// R1e = sqrt(B / (Omega - A)) and R2e = sqrt(-B / A). The offsets R1e - R1 and R2 - R2e say how far into
+// the gap each effective wall sits, as the plane test's delta does.
+// Measured here, for the convex inner wall (a cylinder seen from outside) at tau 0.74 (docs/ibm.md,
+// session 6): the ring offset is larger than the plane thick wall's 0.81 dx, and grows as the markers get
+// denser: 1.23 dx at R1 = 4 (flowPastObstacle's D = 8) and 1.17 dx at R1 = 8 with 1 dx spacing, 1.51 dx at
+// R1 = 4 with 0.5 dx. Retracting the markers by the ring's own offset moves the wall onto the surface to
+// -0.28 dx (1 dx spacing) and -0.11 dx (0.5 dx) at R1 = 4: the offset is not linear in the retraction on
+// so small a ring, so the bound here is 0.3 dx (a quarter of the offset removed), looser than the plane
+// wall's 0.1 dx.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+#include "palabos-ibm/fluid/Fluid.h"
+#include "palabos-ibm/ibm/ImmersedBoundary.h"
+
+namespace pibm {
+namespace {
+
+constexpr double pi = 3.14159265358979323846;
+
+struct RingResult {
+    double innerOffset = 0.0;  // R1e - R1, dx (positive: the wall sits in the gap, the body is larger)
+    double outerOffset = 0.0;  // R2 - R2e, dx
+    double residual = 0.0;     // max |u_theta - fit| / (Omega R1) over the fitted nodes
+};
+
+void appendRing(std::vector<Marker>& markers, double cx, double cy, double radius, double omega, int body,
+                double spacing, plb::plint nz) {
+    const long nt = std::max(8L, static_cast<long>(std::ceil(2.0 * pi * radius / spacing - 1e-9)));
+    const long nzm = std::max(1L, static_cast<long>(std::ceil(static_cast<double>(nz) / spacing - 1e-9)));
+    const double area = (2.0 * pi * radius / static_cast<double>(nt)) * (static_cast<double>(nz) / nzm);
+    for (long k = 0; k < nzm; ++k)
+        for (long i = 0; i < nt; ++i) {
+            const double t = 2.0 * pi * (static_cast<double>(i) + 0.5) / static_cast<double>(nt);
+            Marker m;
+            m.position = {cx + radius * std::cos(t), cy + radius * std::sin(t),
+                          (static_cast<double>(k) + 0.5) * static_cast<double>(nz) / nzm};
+            m.velocity = {-omega * radius * std::sin(t), omega * radius * std::cos(t), 0.0};
+            m.weight = area;  // times a thickness of 1 dx, as flowPastObstacle's markers
+            m.body = body;
+            m.id = static_cast<long>(markers.size());
+            markers.push_back(m);
+        }
+}
+
+RingResult circularCouette(double tau, double r1, double r2, double spacing, double retraction) {
+    constexpr int innerLayers = 4, outerLayers = 2;
+    const double omega = 0.02 / r1;  // wall speed 0.02
+    const auto half = static_cast<plb::plint>(std::ceil(r2 + retraction + outerLayers + 3.0));
+    const plb::plint n = 2 * half, nz = 4;
+    const double cx = static_cast<double>(half) - 0.5 + 0.25, cy = static_cast<double>(half) - 0.5 + 0.125;
+    FluidModel model;
+    model.lattice = LatticeKind::D3Q19;
+    model.omega = 1.0 / tau;
+    model.forced = true;
+    auto fluid = makeFluid(model, n, n, nz);
+    fluid->setBoundaries(DomainBoundaries{});
+    fluid->initialize(1.0, {0.0, 0.0, 0.0});
+    IbmParameters p;
+    p.iterations = 5;
+    auto ib = makeImmersedBoundary(*fluid, p);
+    std::vector<Marker> markers;
+    for (int j = 0; j < innerLayers && r1 - retraction - j >= 1.0; ++j)  // the inside, down to 1 dx
+        appendRing(markers, cx, cy, r1 - retraction - j, omega, 0, spacing, nz);
+    for (int j = 0; j < outerLayers; ++j)
+        appendRing(markers, cx, cy, r2 + retraction + j, 0.0, 1, spacing, nz);
+    ib->setMarkers(markers);
+    const double nu = (tau - 0.5) / 3.0;
+    const double gap = r2 - r1;
+    const long steps = std::lround(1.5 * gap * gap / nu);  // slowest mode: exp(-pi^2 nu t / gap^2)
+    for (long s = 0; s < steps; ++s) {
+        fluid->collideAndStream();
+        ib->applyForcing();
+    }
+    const std::vector<Vec3> u = fluid->velocities(plb::Box3D(0, n - 1, 0, n - 1, 0, 0));
+    // Least squares for u_theta = A r + B / r over the nodes more than 3 dx from both walls.
+    double srr = 0.0, sr1 = 0.0, s11 = 0.0, sur = 0.0, su1 = 0.0;
+    std::vector<std::array<double, 2>> fitted;  // (r, u_theta)
+    for (plb::plint y = 0; y < n; ++y)
+        for (plb::plint x = 0; x < n; ++x) {
+            const double dx = static_cast<double>(x) - cx, dy = static_cast<double>(y) - cy;
+            const double r = std::hypot(dx, dy);
+            if (r < r1 + 3.0 || r > r2 - 3.0) continue;
+            const Vec3& v = u[static_cast<std::size_t>(y * n + x)];
+            const double ut = (-dy * v[0] + dx * v[1]) / r;
+            srr += r * r;
+            sr1 += 1.0;  // r * (1 / r)
+            s11 += 1.0 / (r * r);
+            sur += ut * r;
+            su1 += ut / r;
+            fitted.push_back({r, ut});
+        }
+    const double det = srr * s11 - sr1 * sr1;
+    const double a = (sur * s11 - su1 * sr1) / det;
+    const double b = (srr * su1 - sr1 * sur) / det;
+    RingResult result;
+    result.innerOffset = std::sqrt(b / (omega - a)) - r1;
+    result.outerOffset = r2 - std::sqrt(-b / a);
+    for (const auto& f : fitted)
+        result.residual = std::max(result.residual, std::abs(f[1] - (a * f[0] + b / f[0])) / (omega * r1));
+    return result;
+}
+
+// (marker spacing along the ring and the span, dx; inner radius R1, dx). R1 = 4 and 6 are flowPastObstacle's
+// cylinders at D = 8 and 12.
+class CurvedWallOffset : public ::testing::TestWithParam<std::array<double, 2>> {};
+
+TEST_P(CurvedWallOffset, RetractionByTheRingOffsetMovesTheWallOntoTheSurface) {
+    const double spacing = GetParam()[0], r1 = GetParam()[1];
+    const double tau = 0.74, gap = 10.0;
+    const RingResult plain = circularCouette(tau, r1, r1 + gap, spacing, 0.0);
+    const RingResult retracted = circularCouette(tau, r1, r1 + gap, spacing, plain.innerOffset);
+    if (plb::global::mpi().isMainProcessor())
+        std::printf(
+            "[ rings ] R1 %.0f, spacing %.2f dx: offsets inner %.3f, outer %.3f dx (fit residual "
+            "%.1e); retracted by %.3f: inner %.3f, outer %.3f dx\n",
+            r1, spacing, plain.innerOffset, plain.outerOffset, plain.residual, plain.innerOffset,
+            retracted.innerOffset, retracted.outerOffset);
+    EXPECT_LT(plain.residual, 0.05);     // a curved flow on the lattice is not exact: 5 % of the wall speed
+    EXPECT_GT(plain.innerOffset, 0.25);  // the surface is thickened (literature: 0.2-0.3 dx and more)
+    EXPECT_NEAR(retracted.innerOffset, 0.0, 0.3);
+}
+
+INSTANTIATE_TEST_SUITE_P(SpacingAndRadius, CurvedWallOffset,
+                         ::testing::Values(std::array<double, 2>{1.0, 4.0}, std::array<double, 2>{0.5, 4.0},
+                                           std::array<double, 2>{1.0, 8.0}));
+
+}  // namespace
+}  // namespace pibm
