@@ -2,11 +2,11 @@
 // Where the diffuse immersed boundary puts a curved wall: circular Couette flow between coaxial marker
 // cylinders, the curved counterpart of wallOffsetTest.cpp's plane Couette flow.
 // A periodic box, a thin periodic span; an inner cylinder of nominal radius R1 turns at Omega, an outer one
-// of radius R2 is at rest. Both walls are thick (4 rings 1 dx apart, extending away from the gap, the fluid
-// behind them carried along as inside a solid), like flowPastObstacle's cylinder when it is seen from its
-// wake. The steady azimuthal flow between them solves the Navier-Stokes equations exactly as
-// u_theta(r) = A r + B / r (Landau & Lifshitz, Fluid Mechanics, section 18). The fit of A and B over the
-// gap's nodes gives the effective radii: u_theta(R1e) = Omega R1e and u_theta(R2e) = 0, so
+// of radius R2 is at rest. Both walls are thick (rings 1 dx apart extending away from the gap: 4 inside, down
+// to a radius of 1 dx, and 2 outside; the fluid behind them is carried along as inside a solid), the inner
+// one like flowPastObstacle's cylinder. The steady azimuthal flow between them solves the Navier-Stokes
+// equations exactly as u_theta(r) = A r + B / r (Landau & Lifshitz, Fluid Mechanics, section 18). The fit of
+// A and B over the gap's nodes gives the effective radii: u_theta(R1e) = Omega R1e and u_theta(R2e) = 0, so
 // R1e = sqrt(B / (Omega - A)) and R2e = sqrt(-B / A). The offsets R1e - R1 and R2 - R2e say how far into
 // the gap each effective wall sits, as the plane test's delta does.
 // Measured here, for the convex inner wall (a cylinder seen from outside) at tau 0.74 (docs/ibm.md,
