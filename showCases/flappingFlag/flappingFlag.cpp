@@ -14,7 +14,8 @@ int run(int argc, char** argv) {
     setup.program = "flappingFlag";
     setup.structure = "flag";
     setup.sheet = true;
-    setup.resolution = "16";
+    // The paper's L/25 (L/50 Lagrangian); the shipped scene sets 16 for a quick first run.
+    setup.resolution = "25";
     setup.massRatio = "1";
     setup.tension = "1000";  // Huang & Sung's; the paper ran 100
     setup.bending = "1e-4";

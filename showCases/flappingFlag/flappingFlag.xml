@@ -1,8 +1,10 @@
 <?xml version="1.0" ?>
 <!-- flappingFlag: the paper's Case 1, a square flag of side L pinned at its leading edge in a uniform stream
      (Huang & Sung 2010). Lengths in L, times in L/U. Override any element: flappingFlag flag.tension=100
-     The default (16 cells per L, lattice velocity 0.1) finishes in about 10 minutes on 2 cores; the paper's
-     grid is numerics.resolution=25 (Eulerian L/25, Lagrangian L/50 with flag.pointsPerCell = 2). -->
+     The showCase's own default grid is the paper's: Eulerian L/25, Lagrangian L/50 (flag.pointsPerCell = 2),
+     what a scene without <resolution> gets. This file sets 16 cells per L (lattice velocity 0.1) so that the
+     README's first command finishes in about 10 minutes on 2 cores; numerics.resolution=25 gives the
+     paper's grid (25 minutes), numerics.resolution=40 flag.pointsPerCell=1.25 the resolved run (docs/fsi.md). -->
 <scene showCase="flappingFlag">
     <flow>
         <Re>200</Re>                    <!-- U L / nu -->
@@ -39,7 +41,7 @@
         <warmStart>false</warmStart>    <!-- eq. 6 of the paper; a warm start drifts with dense markers -->
     </ibm>
     <numerics>
-        <resolution>16</resolution>     <!-- cells per L -->
+        <resolution>16</resolution>     <!-- cells per L; the showCase's default without it: 25 -->
         <latticeVelocity>0.1</latticeVelocity>
         <endTime>30</endTime>           <!-- L/U -->
         <settledFrom>0.4</settledFrom>  <!-- cycles counted over the last 60 % -->
