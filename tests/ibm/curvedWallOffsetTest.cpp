@@ -24,6 +24,7 @@
 #include <cstdio>
 #include <vector>
 
+#include "RestingPeriodicFluid.h"
 #include "palabos-ibm/fluid/Fluid.h"
 #include "palabos-ibm/ibm/ImmersedBoundary.h"
 
@@ -63,13 +64,7 @@ RingResult circularCouette(double tau, double r1, double r2, double spacing, dou
     const auto half = static_cast<plb::plint>(std::ceil(r2 + retraction + outerLayers + 3.0));
     const plb::plint n = 2 * half, nz = 4;
     const double cx = static_cast<double>(half) - 0.5 + 0.25, cy = static_cast<double>(half) - 0.5 + 0.125;
-    FluidModel model;
-    model.lattice = LatticeKind::D3Q19;
-    model.omega = 1.0 / tau;
-    model.forced = true;
-    auto fluid = makeFluid(model, n, n, nz);
-    fluid->setBoundaries(DomainBoundaries{});
-    fluid->initialize(1.0, {0.0, 0.0, 0.0});
+    auto fluid = restingPeriodicFluid(tau, n, n, nz);
     IbmParameters p;
     p.iterations = 5;
     auto ib = makeImmersedBoundary(*fluid, p);

@@ -23,6 +23,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "RestingPeriodicFluid.h"
 #include "palabos-ibm/fluid/Fluid.h"
 #include "palabos-ibm/ibm/ImmersedBoundary.h"
 
@@ -43,13 +44,7 @@ CouetteResult couette(DeltaKernel kernel, double tau, double y0, double h, int i
                       double retraction = 0.0) {
     const plb::plint nx = 8, nz = 8;
     const auto ny = static_cast<plb::plint>(std::lround(2.0 * h));
-    FluidModel model;
-    model.lattice = LatticeKind::D3Q19;
-    model.omega = 1.0 / tau;
-    model.forced = true;
-    auto fluid = makeFluid(model, nx, ny, nz);
-    fluid->setBoundaries(DomainBoundaries{});
-    fluid->initialize(1.0, {0.0, 0.0, 0.0});
+    auto fluid = restingPeriodicFluid(tau, nx, ny, nz);
     IbmParameters p;
     p.kernel = kernel;
     p.iterations = iterations;
