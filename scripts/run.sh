@@ -45,6 +45,8 @@ if [ -t 1 ]; then export PIBM_PLAIN_PROGRESS=0; else export PIBM_PLAIN_PROGRESS=
 mpiflags=(-x PIBM_PLAIN_PROGRESS)
 [ "$(id -u)" -eq 0 ] && mpiflags+=(--allow-run-as-root)
 [ "$np" -gt "$(nproc)" ] && mpiflags+=(--oversubscribe)
+# Open MPI pins each mpirun's ranks from core 0 up: two runs on part of the machine would share cores.
+[ "$np" -lt "$(nproc)" ] && mpiflags+=(--bind-to none)
 
 outdir="results/$name"
 for arg in "$@"; do case $arg in output.dir=*) outdir=${arg#output.dir=} ;; esac; done

@@ -11,6 +11,12 @@ if(PIBM_UID STREQUAL "0")
   list(APPEND PIBM_MPIEXEC_FLAGS --allow-run-as-root)
 endif()
 list(APPEND PIBM_MPIEXEC_FLAGS --oversubscribe)
+# Open MPI binds rank 0 of every mpirun to core 0, so two single-rank tests that ctest -j runs side by
+# side would share one core while the other idles; leave the placement to the kernel.
+execute_process(COMMAND ${PIBM_MPIEXEC} --version OUTPUT_VARIABLE PIBM_MPI_VERSION ERROR_QUIET)
+if(PIBM_MPI_VERSION MATCHES "Open MPI")
+  list(APPEND PIBM_MPIEXEC_FLAGS --bind-to none)
+endif()
 # The same flags as one string, for commands written as a shell line (bash -c "...").
 list(JOIN PIBM_MPIEXEC_FLAGS " " PIBM_MPIEXEC_FLAGS_STRING)
 
