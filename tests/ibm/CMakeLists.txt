@@ -42,8 +42,9 @@ pibm_cylinder_test(validation_cylinderRe20 KEYS ${fpoCi} flow.Re=20 numerics.end
   CHECKS drag_coefficient 2.0 2.72 lift_coefficient -0.01 0.01 slip_residual 0 0.01 WAKE 0.46 1.39)
 pibm_cylinder_test(validation_cylinderRe40 KEYS ${fpoCi} flow.Re=40 numerics.endTime=30
   CHECKS drag_coefficient 1.5 2.05 lift_coefficient -0.01 0.01 slip_residual 0 0.01 WAKE 1.65 2.8)
-# Re = 100 shedding (St within 10 %): not a CI test yet. At D = 8 it needs ~60 D/U (4800 steps, ~9 min on
-# the shared machine); its result is in docs/ibm.md when measured.
+# Re = 100 shedding: no CI test. Measured at D = 8 and 16 (docs/ibm.md, session 7), the shedding is not clean:
+# C_D swings by +-0.15-0.44, and on this short domain C_L locks onto St 0.29 instead of 0.165. A check would
+# encode a defect, so it waits for the outlet fix.
 
 # The impeller (4 flat blades, D = 12 cells, tip speed 0.05, Re = 50) in a closed box 2.5 D wide,
 # 3 revolutions from rest: it must stay stable (finite, bounded energy) and the fluid must drag on it
