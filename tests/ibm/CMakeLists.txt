@@ -44,7 +44,15 @@ pibm_cylinder_test(validation_cylinderRe40 KEYS ${fpoCi} flow.Re=40 numerics.end
   CHECKS drag_coefficient 1.5 2.05 lift_coefficient -0.01 0.01 slip_residual 0 0.01 WAKE 1.65 2.8)
 # Re = 100 shedding: no CI test. Measured at D = 8 and 16 (docs/ibm.md, session 7), the shedding is not clean:
 # C_D swings by +-0.15-0.44, and on this short domain C_L locks onto St 0.29 instead of 0.165. A check would
-# encode a defect, so it waits for the outlet fix.
+# encode a defect, so it waits for the outlet fix. To reproduce it, the check is registered with
+# -DPIBM_KNOWN_FAILURES=ON: reference St 0.164-0.166 (reference.md sec. 4, Williamson 1996), band +-10 %;
+# C_D 1.33-1.36, band up to 30 % above it as for Re = 20 / 40. Lateral faces periodic: with far-field
+# velocity faces this coarse run diverges at the inflow corner. Measured: St 0.288, C_D 1.660 (fails on St).
+if(PIBM_KNOWN_FAILURES)
+  pibm_cylinder_test(validation_cylinderRe100 KEYS ${fpoCi} domain.lateral=periodic flow.Re=100
+    flow.perturbation=0.5 numerics.endTime=60
+    CHECKS strouhal 0.148 0.183 drag_coefficient 1.33 1.77 slip_residual 0 0.01)
+endif()
 
 # The impeller (4 flat blades, D = 12 cells, tip speed 0.05, Re = 50) in a closed box 2.5 D wide,
 # 3 revolutions from rest: it must stay stable (finite, bounded energy) and the fluid must drag on it
