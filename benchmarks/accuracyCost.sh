@@ -34,8 +34,9 @@ while [ $# -gt 0 ]; do
   esac
   shift
 done
-mpiflags=(); [ "$(id -u)" = 0 ] && mpiflags+=(--allow-run-as-root)
-[ "$np" -gt "$(nproc 2>/dev/null || echo 1)" ] && mpiflags+=(--oversubscribe)
+source "$root/scripts/mpiFlags.sh"
+pibm_mpirun_flags "$np"
+mpiflags=("${PIBM_MPIRUN_FLAGS[@]}")
 mkdir -p "$out/runs"
 list=$out/runs.tsv
 : >"$list"

@@ -21,7 +21,9 @@ exe=$build/showCases/flowPastObstacle/flowPastObstacle
 [ -x "$exe" ] || exe=$(find "$build" -name flowPastObstacle -type f -perm -u+x | head -1)
 scene=$here/showCases/flowPastObstacle/flowPastObstacle.xml
 mkdir -p "$out"
-launch() { if [ "$np" -gt 1 ]; then mpirun --allow-run-as-root --oversubscribe -n "$np" "$@"; else "$@"; fi; }
+source "$here/scripts/mpiFlags.sh"
+pibm_mpirun_flags "$np"
+launch() { if [ "$np" -gt 1 ]; then mpirun "${PIBM_MPIRUN_FLAGS[@]}" -n "$np" "$@"; else "$@"; fi; }
 run() {  # name, overrides...
   local name=$1; shift
   local start=$SECONDS

@@ -4,6 +4,10 @@
 # docs/fsi.md come from it. Run on 2 ranks (mpirun) when PIBM_NP is set, e.g. PIBM_NP=2.
 set -euo pipefail
 build=${1:-build}
+source "$(cd "$(dirname "$0")/.." && pwd)/scripts/mpiFlags.sh"
 launch=()
-[ -n "${PIBM_NP:-}" ] && launch=(mpirun --allow-run-as-root -np "$PIBM_NP")
+if [ -n "${PIBM_NP:-}" ]; then
+  pibm_mpirun_flags "$PIBM_NP"
+  launch=(mpirun "${PIBM_MPIRUN_FLAGS[@]}" -np "$PIBM_NP")
+fi
 "${launch[@]}" "$build/tests/fsi/fsiStabilityMap" "${2:-8}" "${3:-2000}" "${4:-1}" "${5:-0.05}" ${6:-}

@@ -38,15 +38,12 @@ pibm_install_deps
 pibm_build "$root" --target "$name" -- -DPIBM_BUILD_TESTS=OFF -DPIBM_BUILD_BENCHMARKS=OFF
 
 np=${NP:-$(nproc)}
-mpiflags=()
 # Progress lines rewrite themselves in place only on a terminal; mpirun gives rank 0 a pseudo-terminal
 # even when our output goes to a file, so say it here.
 if [ -t 1 ]; then export PIBM_PLAIN_PROGRESS=0; else export PIBM_PLAIN_PROGRESS=1; fi
-mpiflags=(-x PIBM_PLAIN_PROGRESS)
-[ "$(id -u)" -eq 0 ] && mpiflags+=(--allow-run-as-root)
-[ "$np" -gt "$(nproc)" ] && mpiflags+=(--oversubscribe)
-# Open MPI pins each mpirun's ranks from core 0 up: two runs on part of the machine would share cores.
-[ "$np" -lt "$(nproc)" ] && mpiflags+=(--bind-to none)
+source "$root/scripts/mpiFlags.sh"
+pibm_mpirun_flags "$np"
+mpiflags=(-x PIBM_PLAIN_PROGRESS "${PIBM_MPIRUN_FLAGS[@]}")
 
 outdir="results/$name"
 for arg in "$@"; do case $arg in output.dir=*) outdir=${arg#output.dir=} ;; esac; done

@@ -44,7 +44,7 @@ pibm_cylinder_test(validation_cylinderRe40 KEYS ${fpoCi} flow.Re=40 numerics.end
   CHECKS drag_coefficient 1.5 2.05 lift_coefficient -0.01 0.01 slip_residual 0 0.01 WAKE 1.65 2.8)
 # Re = 100 shedding: no CI test. Measured at D = 8 and 16 (docs/ibm.md, session 7), the shedding is not clean:
 # C_D swings by +-0.15-0.44, and on this short domain C_L locks onto St 0.29 instead of 0.165. A check would
-# encode a defect, so it waits for the outlet fix. To reproduce it, the check is registered with
+# encode a defect, so it waits for the interior constraint and the outlet fix. To reproduce it, the check is registered with
 # -DPIBM_KNOWN_FAILURES=ON: reference St 0.164-0.166 (reference.md sec. 4, Williamson 1996), band +-10 %;
 # C_D 1.33-1.36, band up to 30 % above it as for Re = 20 / 40. Lateral faces periodic: with far-field
 # velocity faces this coarse run diverges at the inflow corner. Measured: St 0.288, C_D 1.660 (fails on St).
