@@ -62,6 +62,7 @@ std::string DomainBoundaries::inconsistency() const {
     }
     for (int f = 0; f < 6; ++f) {
         if (sponge[f] < 0) return "face " + toString(static_cast<Face>(f)) + ": negative sponge width";
+        if (absorbing[f] < 0) return "face " + toString(static_cast<Face>(f)) + ": negative absorbing width";
         if (sponge[f] > 0 && faces[f] == FaceCondition::Periodic)
             return "face " + toString(static_cast<Face>(f)) + " is periodic and cannot hold a sponge layer";
     }

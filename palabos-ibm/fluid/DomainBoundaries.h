@@ -36,6 +36,15 @@ struct DomainBoundaries {
     // tau = 1 at the face along a cosine ramp (Palabos' ViscositySpongeZone), so that vortices decay before
     // they reach an outflow face, where the zero-gradient condition would reflect them and go unstable.
     std::array<int, 6> sponge{0, 0, 0, 0, 0, 0};
+    // Absorbing layers, in cells per face (0: none): after every step the populations there are relaxed
+    // toward the equilibrium of the free stream (density 1, velocity inflowVelocity),
+    // f <- f - sigma (f - f_eq), sigma rising as (1 - d / width)^2 from 0 to absorbingStrength at the
+    // face (d: cells from the face; on a periodic face the layer straddles the seam from this side). Unlike
+    // the viscosity sponge, which damps vortices but barely touches long pressure waves, this absorbs the
+    // pressure waves that the faces would reflect, so that they do not build up standing waves across the
+    // domain (a wake's lift radiates them).
+    std::array<int, 6> absorbing{0, 0, 0, 0, 0, 0};
+    double absorbingStrength = 0.1;
 
     // A stream along +x: imposed inflow (speed, lattice units) on xMin, `outlet` on xMax with a sponge of
     // outletSponge cells before it, `lateral` on the y and z faces; z periodic instead when periodicSpan (a
@@ -46,6 +55,7 @@ struct DomainBoundaries {
     FaceCondition operator[](Face face) const { return faces[static_cast<int>(face)]; }
     FaceCondition& operator[](Face face) { return faces[static_cast<int>(face)]; }
     int& spongeCells(Face face) { return sponge[static_cast<int>(face)]; }
+    int& absorbingCells(Face face) { return absorbing[static_cast<int>(face)]; }
     // A face pair is periodic only if both faces say so; returns a message when only one does (also for a
     // sponge on a periodic face, or a negative width).
     std::string inconsistency() const;

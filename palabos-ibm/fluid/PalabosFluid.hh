@@ -11,6 +11,7 @@
 #include <stdexcept>
 #include <type_traits>
 
+#include "palabos-ibm/fluid/AbsorbingLayer.h"
 #include "palabos-ibm/fluid/PalabosFluid.h"
 #include "palabos-ibm/fluid/SpecularReflection.h"
 
@@ -283,6 +284,36 @@ void PalabosFluid<Descriptor>::setBoundaries(const DomainBoundaries& boundaries)
         plb::applyProcessingFunctional(new plb::ViscositySpongeZone<double, Descriptor>(
                                            d.getNx(), d.getNy(), d.getNz(), model_.omega, cells),
                                        d, blocks);
+    }
+    // Absorbing layers: one slab per face, each node in one slab only (x slabs whole, y slabs without the
+    // x slabs' nodes, z without both); the processor takes the largest strength where layers overlap.
+    plb::Box3D rest = d;
+    plb::plint* lo[3] = {&rest.x0, &rest.y0, &rest.z0};
+    plb::plint* hi[3] = {&rest.x1, &rest.y1, &rest.z1};
+    for (int axis = 0; axis < 3; ++axis) {
+        for (int side = 0; side < 2; ++side) {
+            const int width = boundaries.absorbing[static_cast<std::size_t>(2 * axis + side)];
+            if (width <= 0) continue;
+            plb::Box3D slab = rest;
+            plb::plint* slo[3] = {&slab.x0, &slab.y0, &slab.z0};
+            plb::plint* shi[3] = {&slab.x1, &slab.y1, &slab.z1};
+            if (side == 0)
+                *shi[axis] = std::min(*hi[axis], *lo[axis] + width - 1);
+            else
+                *slo[axis] = std::max(*lo[axis], *hi[axis] - width + 1);
+            plb::integrateProcessingFunctional(
+                new detail::AbsorbingLayerFunctional<Descriptor>(
+                    d, boundaries.absorbing, boundaries.absorbingStrength, boundaries.inflowVelocity),
+                slab, lattice_);
+        }
+        for (int side = 0; side < 2; ++side) {
+            const int width = boundaries.absorbing[static_cast<std::size_t>(2 * axis + side)];
+            if (width <= 0) continue;
+            if (side == 0)
+                *lo[axis] += width;
+            else
+                *hi[axis] -= width;
+        }
     }
 }
 

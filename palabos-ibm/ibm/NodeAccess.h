@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 // The narrow way in which the immersed boundary reaches the fluid: the nodes of a block, the velocity
-// at a node, a force at a node. Everything the IBM does to a lattice goes through here, so that another
+// at a node, a force at a node, a node reset to equilibrium (a rigid body's solid core). Everything the
+// IBM and the rigid bodies do to a lattice goes through here, so that another
 // lattice (a structure-of-arrays one) can replace Palabos' cells by providing the same few calls.
 // Absolute lattice coordinates.
 #pragma once
@@ -19,9 +20,7 @@ public:
     explicit NodeAccess(Lattice& lattice) : lattice_(lattice), origin_(lattice.getLocation()) {}
 
     // The nodes this block stores, its envelope included.
-    plb::Box3D nodes() const {
-        return lattice_.getBoundingBox().shift(origin_.x, origin_.y, origin_.z);
-    }
+    plb::Box3D nodes() const { return lattice_.getBoundingBox().shift(origin_.x, origin_.y, origin_.z); }
 
     // Density and velocity from the populations alone: without the force the next Guo collision adds
     // (Palabos' computeVelocity on Guo dynamics would add F/2). Boundary dynamics report their own.
@@ -50,6 +49,21 @@ public:
             const double cg = D::c[a][0] * g[0] + D::c[a][1] * g[1] + D::c[a][2] * g[2];
             cell[a] += D::invCs2 * D::t[a] * cg;
         }
+    }
+
+    // Sets the node's populations to the equilibrium at its own density and the velocity u. Returns the
+    // momentum this took from the node: sum f c (without the next collision's force) minus rho u.
+    Vec3 resetToEquilibrium(plb::plint x, plb::plint y, plb::plint z, const Vec3& u) {
+        using D = Descriptor<double>;
+        plb::Cell<double, Descriptor>& cell = lattice_.get(x - origin_.x, y - origin_.y, z - origin_.z);
+        double rhoBar = 0.0;
+        plb::Array<double, 3> j;
+        cell.getDynamics().computeRhoBarJ(cell, rhoBar, j);
+        const double rho = D::fullRho(rhoBar);
+        const plb::Array<double, 3> jNew(rho * u[0], rho * u[1], rho * u[2]);
+        const double jSqr = jNew[0] * jNew[0] + jNew[1] * jNew[1] + jNew[2] * jNew[2];
+        for (plb::plint a = 0; a < D::q; ++a) cell[a] = cell.computeEquilibrium(a, rhoBar, jNew, jSqr);
+        return {j[0] - jNew[0], j[1] - jNew[1], j[2] - jNew[2]};
     }
 
 private:

@@ -44,6 +44,7 @@
 #include "palabos-ibm/io/MainRank.h"
 #include "palabos-ibm/io/StateArchive.h"
 #include "palabos-ibm/rigid/RigidBody.h"
+#include "palabos-ibm/rigid/SolidCore.h"
 #include "palabos-ibm/rigid/StlFile.h"
 #include "palabos-ibm/rigid/SurfaceSampling.h"
 #include "palabos-ibm/rigid/WakeLength.h"
@@ -77,6 +78,11 @@ SceneSchema flowPastObstacleSchema() {
         .describe(
             "markers this many lattice spacings inside the surface (cylinder, sphere): offsets the "
             "diffuse interface's thickening (measured 0.85 dx for peskin4 at tau 0.56: docs/ibm.md)");
+    schema.boolean("obstacle.solidCore")
+        .byDefault("false")
+        .describe(
+            "hold the nodes inside the markers that no kernel reaches at rest (cylinder, sphere): stops the "
+            "flow through a single marker shell; their force is added to the markers' (SolidCore.h)");
     schema.real("domain.upstream").greaterThan(1).byDefault("8").describe("inflow to obstacle centre, in D");
     schema.real("domain.downstream")
         .greaterThan(1)
@@ -95,6 +101,12 @@ SceneSchema flowPastObstacleSchema() {
         .atLeast(0)
         .byDefault("0")
         .describe("length of the viscosity sponge before the outlet, in D (0: none; it shortens the domain)");
+    schema.real("domain.absorbing")
+        .atLeast(0)
+        .byDefault("0")
+        .describe(
+            "absorbing layers on the inflow, lateral and outflow faces, in D (0: none): they relax the flow "
+            "toward the free stream and absorb the pressure waves a shedding wake radiates");
     schema.real("flow.perturbation")
         .atLeast(0)
         .byDefault("0")
@@ -361,6 +373,11 @@ int run(int argc, char** argv) {
         throw scene.error("obstacle.retraction",
                           "applies only to obstacle.shape = cylinder or sphere (here " + shape + ")",
                           "0, or a cylinder or sphere");
+    const bool solidCore = scene.boolean("obstacle.solidCore");
+    if (solidCore && shape != "cylinder" && shape != "sphere")
+        throw scene.error("obstacle.solidCore",
+                          "applies only to obstacle.shape = cylinder or sphere (here " + shape + ")",
+                          "false, or a cylinder or sphere");
     if (retraction >= 0.25 * n)
         throw scene.error("obstacle.retraction",
                           "is at least a quarter of the diameter (" + std::to_string(n) + " cells)",
@@ -387,6 +404,11 @@ int run(int argc, char** argv) {
                                   " D across the flow) or its kernel support outside the domain",
                               "a larger value");
     const int spongeCells = static_cast<int>(std::lround(scene.real("domain.sponge") * n));
+    const int absorbingCells = static_cast<int>(std::lround(scene.real("domain.absorbing") * n));
+    if (absorbingCells > 0 &&
+        static_cast<double>(absorbingCells) > (std::min({upstream, downstream, 0.5 * width}) - 2.0) * n)
+        throw scene.error("domain.absorbing", "reaches within 2 D of the obstacle",
+                          "at most 2 D less than domain.upstream, domain.downstream and domain.width / 2");
     if (static_cast<double>(spongeCells) > (downstream - 2.0) * n)
         throw scene.error("domain.sponge", "reaches within 2 D of the obstacle",
                           "at most domain.downstream - 2");
@@ -411,9 +433,13 @@ int run(int argc, char** argv) {
     context.recordUnits(units);
 
     std::unique_ptr<Fluid> fluid = makeFluid(model, nx, ny, nz);
-    const DomainBoundaries boundaries =
+    DomainBoundaries boundaries =
         DomainBoundaries::channel(parseFaceCondition(scene.string("domain.lateral")), uLattice, cylinder,
                                   parseFaceCondition(scene.string("domain.outlet")), spongeCells);
+    for (Face face : {Face::XMin, Face::XMax, Face::YMin, Face::YMax})
+        boundaries.absorbingCells(face) = absorbingCells;
+    if (!cylinder)
+        for (Face face : {Face::ZMin, Face::ZMax}) boundaries.absorbingCells(face) = absorbingCells;
     fluid->setBoundaries(boundaries);
     const double kick = scene.real("flow.perturbation") * uLattice;
     fluid->initialize([&](plb::plint x, plb::plint y, plb::plint, double& rho, Vec3& u) {
@@ -437,6 +463,24 @@ int run(int argc, char** argv) {
     std::unique_ptr<ImmersedBoundary> ib = makeImmersedBoundary(*fluid, ibmParameters);
     const std::vector<Marker> markers = markersAt(bodies, 0.0);
     ib->setMarkers(markers);
+    // The solid core: inside the marker surface (radius - retraction), out of every kernel's reach.
+    std::unique_ptr<SolidCore> core;
+    if (solidCore) {
+        const double rm = radius - retraction;
+        const InsideTest inside = [&](double x, double y, double z) {
+            const double dx = x - center[0], dy = y - center[1], dz = cylinder ? 0.0 : z - center[2];
+            return dx * dx + dy * dy + dz * dz < rm * rm;
+        };
+        const auto r = static_cast<plb::plint>(std::ceil(rm));
+        const auto cx = static_cast<plb::plint>(std::lround(center[0])),
+                   cy = static_cast<plb::plint>(std::lround(center[1])),
+                   cz = static_cast<plb::plint>(std::lround(center[2]));
+        const plb::Box3D around(cx - r, cx + r, cy - r, cy + r, cylinder ? 0 : cz - r,
+                                cylinder ? nz - 1 : cz + r);
+        core = makeSolidCore(*fluid, solidCoreNodes(inside, markers, ibmParameters.kernel.halfWidth(), around,
+                                                    {0, 0, cylinder ? static_cast<long>(nz) : 0}));
+    }
+    Vec3 coreForce{0.0, 0.0, 0.0};  // the fluid's force on the core in the last step
     const RigidCheckpoint checkpoint(context, *fluid, *ib, "forces.csv");
     std::map<std::string, std::vector<double>> samples{{"t", {}}, {"cd", {}}, {"cl", {}}, {"slip", {}}};
     long firstStep = 1;
@@ -451,10 +495,17 @@ int run(int argc, char** argv) {
     context.summary()["blockage"] = blockage;
     context.summary()["retraction"] = retraction;
     context.summary()["ibm"] = Json(ibmParameters.describe());
+    context.summary()["solid_core_nodes"] = Json(core ? static_cast<long>(core->nodeCount()) : 0L);
 
     StagePipeline& pipeline = context.pipeline();
-    pipeline.add("collide-and-stream", model.describe(), [&](long) { fluid->collideAndStream(); });
+    // The absorbing layers run inside collide-and-stream (an internal processor of the lattice).
+    const std::string layers =
+        absorbingCells > 0 ? ", absorbing layers " + std::to_string(absorbingCells) + " cells" : "";
+    pipeline.add("collide-and-stream", model.describe() + layers, [&](long) { fluid->collideAndStream(); });
     addFluidWatch(pipeline, *fluid, watch);
+    if (core)
+        pipeline.add("solid-core", std::to_string(core->nodeCount()) + " nodes reset to rest",
+                     [&](long) { coreForce = core->apply(); });
     pipeline.add("ibm-forcing", ibmParameters.describe() + ", " + std::to_string(markers.size()) + " markers",
                  [&](long) { ib->applyForcing(); });
     std::unique_ptr<CsvSeries> series;
@@ -467,7 +518,8 @@ int run(int argc, char** argv) {
         [&](long step) {
             const BodyLoad load = bodyLoads(bodies, markers, ib->field().gatherForces(), 0.0)[0];
             const double slip = ib->measureSlip(uLattice);
-            const double cd = load.force[0] / dynamicLoad, cl = load.force[1] / dynamicLoad;
+            const double cd = (load.force[0] + coreForce[0]) / dynamicLoad,
+                         cl = (load.force[1] + coreForce[1]) / dynamicLoad;
             if (!std::isfinite(cd) || !std::isfinite(cl))
                 throw Divergence("drag coefficient", cd, step, "the " + shape + "'s markers",
                                  "a finite force on the obstacle");

@@ -14,6 +14,9 @@
         <shape>cylinder</shape>         <!-- cylinder (across a periodic span) | sphere | stl | impeller -->
         <retraction>0</retraction>      <!-- markers this many dx inside the surface (cylinder, sphere); the
                                              diffuse wall sits about 0.85 dx out (peskin4, docs/ibm.md) -->
+        <solidCore>false</solidCore>    <!-- true: hold the nodes inside the markers that no kernel reaches at
+                                             rest, which stops the flow through the single marker shell
+                                             (cylinder, sphere; docs/ibm.md, session 8) -->
         <!-- shape stl: <file>cube.stl</file> (from the working directory, else beside this file) and
              <stlLength>0</stlLength> (file units that make one D; 0: the largest bounding-box extent) -->
     </obstacle>
@@ -25,6 +28,10 @@
         <lateral>velocity</lateral>     <!-- velocity (far field U) | periodic -->
         <outlet>outflow</outlet>        <!-- outflow (zero gradient) | pressure (fixed density; use a sponge) -->
         <sponge>0</sponge>              <!-- viscosity sponge before the outlet, D -->
+        <absorbing>0</absorbing>        <!-- absorbing layers on the inflow, lateral and outflow faces, D; use 2
+                                             for shedding (Re >= 50): without them the faces reflect the
+                                             wake's pressure waves into standing waves that lock the
+                                             shedding (docs/ibm.md, session 8) -->
     </domain>
     <ibm>
         <iterations>5</iterations>

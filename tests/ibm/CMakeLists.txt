@@ -9,6 +9,11 @@ set(fpoScene ${PROJECT_SOURCE_DIR}/showCases/flowPastObstacle/flowPastObstacle.x
 add_test(NAME stages_flowPastObstacle COMMAND ${fpo} ${fpoScene} --dry-run)
 set_tests_properties(stages_flowPastObstacle PROPERTIES TIMEOUT 60 PASS_REGULAR_EXPRESSION
   "1\\. collide-and-stream +D3Q19 Guo-forced BGK[^\n]*\n +2\\. blow-up-watch[^\n]*\n +3\\. ibm-forcing +MDF l = 5, peskin4 kernel, Guo forcing")
+# The solid core is a stage of its own, before the forcing; the absorbing layers run inside collide-and-stream.
+add_test(NAME stages_flowPastObstacleSolidCore
+         COMMAND ${fpo} ${fpoScene} obstacle.solidCore=true domain.absorbing=2 --dry-run)
+set_tests_properties(stages_flowPastObstacleSolidCore PROPERTIES TIMEOUT 60 PASS_REGULAR_EXPRESSION
+  "1\\. collide-and-stream +D3Q19 Guo-forced BGK, absorbing layers 20 cells[^\n]*\n +2\\. blow-up-watch[^\n]*\n +3\\. solid-core +72 nodes reset to rest[^\n]*\n +4\\. ibm-forcing")
 # Coarse CI checks of the cylinder (each under ~2 min on 2 cores); the resolved runs are
 # benchmarks/cylinderValidation.sh, results in docs/ibm.md. All: D = 8 cells, u = 0.1 (Mach 0.17), inflow
 # 5 D upstream, outflow 10 D downstream, far-field velocity faces 20 D apart (blockage 5 %), 2 ranks.
@@ -42,17 +47,16 @@ pibm_cylinder_test(validation_cylinderRe20 KEYS ${fpoCi} flow.Re=20 numerics.end
   CHECKS drag_coefficient 2.0 2.72 lift_coefficient -0.01 0.01 slip_residual 0 0.01 WAKE 0.46 1.39)
 pibm_cylinder_test(validation_cylinderRe40 KEYS ${fpoCi} flow.Re=40 numerics.endTime=30
   CHECKS drag_coefficient 1.5 2.05 lift_coefficient -0.01 0.01 slip_residual 0 0.01 WAKE 1.65 2.8)
-# Re = 100 shedding: no CI test. Measured at D = 8 and 16 (docs/ibm.md, session 7), the shedding is not clean:
-# C_D swings by +-0.15-0.44, and on this short domain C_L locks onto St 0.29 instead of 0.165. A check would
-# encode a defect, so it waits for the interior constraint and the outlet fix. To reproduce it, the check is registered with
-# -DPIBM_KNOWN_FAILURES=ON: reference St 0.164-0.166 (reference.md sec. 4, Williamson 1996), band +-10 %;
-# C_D 1.33-1.36, band up to 30 % above it as for Re = 20 / 40. Lateral faces periodic: with far-field
-# velocity faces this coarse run diverges at the inflow corner. Measured: St 0.288, C_D 1.660 (fails on St).
-if(PIBM_KNOWN_FAILURES)
-  pibm_cylinder_test(validation_cylinderRe100 KEYS ${fpoCi} domain.lateral=periodic flow.Re=100
-    flow.perturbation=0.5 numerics.endTime=60
-    CHECKS strouhal 0.148 0.183 drag_coefficient 1.33 1.77 slip_residual 0 0.01)
-endif()
+# Re = 100 shedding, with 2 D absorbing layers on the inflow, lateral and outflow faces (domain.absorbing).
+# Without them this run locked onto St 0.288: the shedding's lift radiates pressure waves, which the faces
+# reflect into standing waves across the domain; the lowest lateral mode of a 20 D periodic box is at
+# c_s / (20 D) = 5.77 U / 20 D, i.e. St 0.29 at this Mach number (docs/ibm.md, session 8). Reference
+# St 0.164-0.166 (reference.md sec. 4, Williamson 1996), band +-10 %; C_D 1.33-1.36, band up to 30 % above
+# it as for Re = 20 / 40. Lateral faces periodic (without the layers, far-field velocity faces diverged at
+# the inflow corner on this coarse grid). Measured (1 rank, 145 s): St 0.1615, C_D 1.686, C_L +-0.40, C_D scatter 0.007.
+pibm_cylinder_test(validation_cylinderRe100 KEYS ${fpoCi} domain.lateral=periodic domain.absorbing=2 flow.Re=100
+  flow.perturbation=0.5 numerics.endTime=60
+  CHECKS strouhal 0.148 0.183 drag_coefficient 1.33 1.77 slip_residual 0 0.01)
 
 # The impeller (4 flat blades, D = 12 cells, tip speed 0.05, Re = 50) in a closed box 2.5 D wide,
 # 3 revolutions from rest: it must stay stable (finite, bounded energy) and the fluid must drag on it
@@ -69,6 +73,16 @@ add_test(NAME badInput_guoForcingWithLes
          COMMAND bash ${PROJECT_SOURCE_DIR}/tests/mpi/badInput.sh ${fpo} ${CMAKE_CURRENT_BINARY_DIR}/badGuoLes
                  "ibm.forcing.*Guo forcing with fluid.les = true" @${fpoScene} fluid.les=true)
 set_tests_properties(badInput_guoForcingWithLes PROPERTIES TIMEOUT 60)
+
+# The solid core and the absorbing layers refuse what they cannot do, before anything is written.
+add_test(NAME badInput_solidCoreOnStl
+         COMMAND bash ${PROJECT_SOURCE_DIR}/tests/mpi/badInput.sh ${fpo} ${CMAKE_CURRENT_BINARY_DIR}/badSolidCoreStl
+                 "obstacle.solidCore.*applies only to obstacle.shape = cylinder or sphere" @${fpoScene}
+                 obstacle.shape=stl obstacle.file=cube.stl obstacle.solidCore=true)
+add_test(NAME badInput_absorbingTooThick
+         COMMAND bash ${PROJECT_SOURCE_DIR}/tests/mpi/badInput.sh ${fpo} ${CMAKE_CURRENT_BINARY_DIR}/badAbsorbing
+                 "domain.absorbing.*reaches within 2 D of the obstacle" @${fpoScene} domain.absorbing=7)
+set_tests_properties(badInput_solidCoreOnStl badInput_absorbingTooThick PROPERTIES TIMEOUT 60)
 
 # Checkpoint and restart (issue 7): N + restart + N against 2N, bit-identical on 1 rank, 1e-12 when the
 # second half runs on 2; the cylinder (forces.csv) and the rotating impeller (torque.csv: its phase comes

@@ -11,3 +11,4 @@ add_test(NAME rigidRankForces
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/rankForces.sh $<TARGET_FILE:rigidRankForces>
                  ${CMAKE_CURRENT_BINARY_DIR}/rankForces ${PIBM_MPIEXEC} ${PIBM_MPIEXEC_FLAGS})
 set_tests_properties(rigidRankForces PROPERTIES PROCESSORS 2 TIMEOUT 300 LABELS "mpi;np2")
+pibm_add_test(solidCoreTests SOURCES solidCoreTest.cpp NP 1 2 LABELS physics mpi)

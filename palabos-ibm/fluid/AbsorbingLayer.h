@@ -1,0 +1,75 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// The absorbing layers of DomainBoundaries as a Palabos data processor, run after every collide-and-stream
+// (an internal processor of the lattice): f <- f - sigma(x) (f - f_eq(1, u_far)), with
+// sigma = strength (1 - d / width)^2 at d cells from a face that holds a layer of `width` cells (the
+// largest sigma where layers overlap, at edges and corners). A relaxation ("sponge") layer toward the free
+// stream in the manner of Israeli & Orszag (1981), as used for lattice Boltzmann far fields by Xu & Sagaut
+// (2013, JCP 245): the quadratic ramp keeps the reflection from the layer itself small.
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <vector>
+
+#include "palabos-ibm/fluid/Palabos.h"
+
+namespace pibm {
+namespace detail {
+
+template <template <typename U> class Descriptor>
+class AbsorbingLayerFunctional final : public plb::BoxProcessingFunctional3D_L<double, Descriptor> {
+public:
+    using D = Descriptor<double>;
+    // domain: the lattice's bounding box; widths per face (XMin, XMax, YMin, ...), in cells.
+    AbsorbingLayerFunctional(const plb::Box3D& domain, const std::array<int, 6>& widths, double strength,
+                             const std::array<double, 3>& farVelocity)
+        : domain_(domain), widths_(widths), strength_(strength) {
+        const plb::Array<double, 3> j(farVelocity[0], farVelocity[1], farVelocity[2]);
+        const double jSqr = j[0] * j[0] + j[1] * j[1] + j[2] * j[2];
+        const double rhoBar = D::rhoBar(1.0);
+        for (plb::plint a = 0; a < D::q; ++a)
+            equilibrium_[static_cast<std::size_t>(a)] =
+                plb::dynamicsTemplates<double, Descriptor>::bgk_ma2_equilibrium(a, rhoBar, 1.0, j, jSqr);
+    }
+    void process(plb::Box3D box, plb::BlockLattice3D<double, Descriptor>& lattice) override {
+        const plb::Dot3D l = lattice.getLocation();
+        for (plb::plint x = box.x0; x <= box.x1; ++x)
+            for (plb::plint y = box.y0; y <= box.y1; ++y)
+                for (plb::plint z = box.z0; z <= box.z1; ++z) {
+                    const double sigma = strengthAt({x + l.x, y + l.y, z + l.z});
+                    if (sigma <= 0.0) continue;
+                    plb::Cell<double, Descriptor>& cell = lattice.get(x, y, z);
+                    for (plb::plint a = 0; a < D::q; ++a)
+                        cell[a] -= sigma * (cell[a] - equilibrium_[static_cast<std::size_t>(a)]);
+                }
+    }
+    AbsorbingLayerFunctional* clone() const override { return new AbsorbingLayerFunctional(*this); }
+    void getTypeOfModification(std::vector<plb::modif::ModifT>& modified) const override {
+        modified[0] = plb::modif::staticVariables;
+    }
+
+private:
+    double strengthAt(const std::array<plb::plint, 3>& p) const {
+        const plb::plint lo[3] = {domain_.x0, domain_.y0, domain_.z0};
+        const plb::plint hi[3] = {domain_.x1, domain_.y1, domain_.z1};
+        double sigma = 0.0;
+        for (int axis = 0; axis < 3; ++axis)
+            for (int side = 0; side < 2; ++side) {
+                const int width = widths_[static_cast<std::size_t>(2 * axis + side)];
+                if (width <= 0) continue;
+                const auto d = static_cast<double>(side == 0 ? p[axis] - lo[axis] : hi[axis] - p[axis]);
+                if (d >= width) continue;
+                const double s = 1.0 - d / width;
+                sigma = std::max(sigma, strength_ * s * s);
+            }
+        return sigma;
+    }
+
+    plb::Box3D domain_;
+    std::array<int, 6> widths_;
+    double strength_;
+    std::array<double, D::q> equilibrium_{};
+};
+
+}  // namespace detail
+}  // namespace pibm

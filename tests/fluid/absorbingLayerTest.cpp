@@ -1,0 +1,79 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// Absorbing layers (DomainBoundaries::absorbing, palabos-ibm/fluid/AbsorbingLayer.h) against the pressure
+// waves that closed faces reflect. A Gaussian density bump (amplitude A, width 4 cells) at the centre of a
+// long box between two walls of imposed zero velocity splits into two sound pulses of amplitude A / 2
+// (d'Alembert), each carrying u = c_s A / 2 and travelling at c_s = 1 / sqrt(3).
+//  - The lattice's sound: at step 100 the right pulse's peak lies at x0 + c_s t within 1.5 cells, and its
+//    velocity is c_s A / 2 sigma / sqrt(sigma^2 + 2 Gamma t) within 5 %: a Gaussian pulse spreads under
+//    the sound attenuation Gamma, which for BGK (bulk viscosity 2/3 nu) is nu (Dellar 2001).
+//  - Without layers the walls reflect the pulses, which are back near the centre 60 steps before 2 L / c_s
+//    (35 cells either side of it): their |u| is still above 50 % of the outgoing pulse's (what the walls
+//    return, less the further viscous spreading, a factor 0.67 here).
+//  - With 32-cell layers (strength 0.1) at both walls, less than 5 % of it comes back.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "palabos-ibm/fluid/Fluid.h"
+#include "palabos-ibm/fluid/Palabos.h"
+
+namespace pibm {
+namespace {
+
+constexpr plb::plint nx = 300, x0 = 150;
+constexpr double amplitude = 1e-3, cs = 0.57735026918962576, tau = 0.6, nu = (tau - 0.5) / 3.0, width = 4.0;
+
+std::unique_ptr<Fluid> pulseBox(int layer) {
+    FluidModel model;
+    model.lattice = LatticeKind::D3Q19;
+    model.omega = 1.0 / tau;
+    auto fluid = makeFluid(model, nx, 4, 4);
+    DomainBoundaries walls;
+    walls[Face::XMin] = walls[Face::XMax] = FaceCondition::Velocity;  // inflowVelocity 0: closed
+    walls.absorbingCells(Face::XMin) = walls.absorbingCells(Face::XMax) = layer;
+    fluid->setBoundaries(walls);
+    fluid->initialize([](plb::plint x, plb::plint, plb::plint, double& rho, Vec3& u) {
+        const double d = static_cast<double>(x - x0);
+        rho = 1.0 + amplitude * std::exp(-d * d / (2.0 * width * width));
+        u = {0.0, 0.0, 0.0};
+    });
+    return fluid;
+}
+
+// The largest |u_x| over x in [from, to] on the line y = z = 1, and where it is.
+std::pair<double, plb::plint> peak(Fluid& fluid, plb::plint from, plb::plint to) {
+    const std::vector<Vec3> u = fluid.velocities(plb::Box3D(from, to, 1, 1, 1, 1));
+    std::pair<double, plb::plint> best{0.0, from};
+    for (std::size_t i = 0; i < u.size(); ++i)
+        if (std::abs(u[i][0]) > best.first) best = {std::abs(u[i][0]), from + static_cast<plb::plint>(i)};
+    return best;
+}
+
+// |u| back at the centre after the pulses' round trip to the walls, relative to the outgoing pulse's.
+double returned(int layer) {
+    auto fluid = pulseBox(layer);
+    for (int step = 0; step < 100; ++step) fluid->collideAndStream();
+    const auto outgoing = peak(*fluid, x0 + 1, nx - 40);
+    EXPECT_NEAR(static_cast<double>(outgoing.second), x0 + cs * 100.0, 1.5);
+    const double spread = width / std::sqrt(width * width + 2.0 * nu * 100.0);
+    EXPECT_NEAR(outgoing.first, cs * amplitude / 2.0 * spread, 0.05 * cs * amplitude / 2.0 * spread);
+    const auto roundTrip = std::lround(2.0 * static_cast<double>(x0) / cs) - 60;
+    for (long step = 100; step < roundTrip; ++step) fluid->collideAndStream();
+    const double fraction = peak(*fluid, 40, nx - 41).first / outgoing.first;
+    if (plb::global::mpi().isMainProcessor())
+        std::printf("[ absorbing ] layer %d cells: %.4f of the outgoing pulse comes back\n", layer, fraction);
+    return fraction;
+}
+
+TEST(AbsorbingLayer, WallsReflectPressureWavesWithoutIt) {
+    EXPECT_GT(returned(0), 0.5);
+}
+
+TEST(AbsorbingLayer, AbsorbsPressureWaves) {
+    EXPECT_LT(returned(32), 0.05);
+}
+
+}  // namespace
+}  // namespace pibm
