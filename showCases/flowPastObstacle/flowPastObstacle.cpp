@@ -390,6 +390,15 @@ int run(int argc, char** argv) {
     const double width = scene.real("domain.width");
     const plb::plint nx = std::lround((upstream + downstream) * n), ny = std::lround(width * n);
     const plb::plint nz = cylinder ? scene.integer("domain.span") : ny;
+    // A span narrower than the kernel's support puts two periodic images of one marker on the same node,
+    // which the marker field does not sum: at D = 8, span 2 gave C_D 1.83 against 2.59 with span 4.
+    if (cylinder && static_cast<double>(nz) < 2.0 * ibmParameters.kernel.halfWidth())
+        throw scene.error(
+            "domain.span",
+            "is narrower than the " + scene.string("ibm.kernel") + " kernel's support (" +
+                std::to_string(static_cast<int>(2.0 * ibmParameters.kernel.halfWidth())) + " cells)",
+            "at least " +
+                std::to_string(static_cast<int>(std::ceil(2.0 * ibmParameters.kernel.halfWidth()))));
     const double margin = ibmParameters.kernel.halfWidth() + 2.0;  // support off the inflow node layer
     if (upstream * n - halfExtent[0] * n < margin)
         throw scene.error("domain.upstream", "puts the obstacle's kernel support on the inflow",

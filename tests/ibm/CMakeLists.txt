@@ -82,7 +82,10 @@ add_test(NAME badInput_solidCoreOnStl
 add_test(NAME badInput_absorbingTooThick
          COMMAND bash ${PROJECT_SOURCE_DIR}/tests/mpi/badInput.sh ${fpo} ${CMAKE_CURRENT_BINARY_DIR}/badAbsorbing
                  "domain.absorbing.*reaches within 2 D of the obstacle" @${fpoScene} domain.absorbing=7)
-set_tests_properties(badInput_solidCoreOnStl badInput_absorbingTooThick PROPERTIES TIMEOUT 60)
+add_test(NAME badInput_spanBelowKernel
+         COMMAND bash ${PROJECT_SOURCE_DIR}/tests/mpi/badInput.sh ${fpo} ${CMAKE_CURRENT_BINARY_DIR}/badSpan
+                 "domain.span.*narrower than the peskin4 kernel's support" @${fpoScene} domain.span=2)
+set_tests_properties(badInput_solidCoreOnStl badInput_absorbingTooThick badInput_spanBelowKernel PROPERTIES TIMEOUT 60)
 
 # Checkpoint and restart (issue 7): N + restart + N against 2N, bit-identical on 1 rank, 1e-12 when the
 # second half runs on 2; the cylinder (forces.csv) and the rotating impeller (torque.csv: its phase comes

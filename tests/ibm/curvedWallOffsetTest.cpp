@@ -16,17 +16,22 @@
 // -0.28 dx (1 dx spacing) and -0.11 dx (0.5 dx) at R1 = 4: the offset is not linear in the retraction on
 // so small a ring, so the bound here is 0.3 dx (a quarter of the offset removed), looser than the plane
 // wall's 0.1 dx.
+// The body flowPastObstacle builds with obstacle.solidCore (one ring, the nodes beyond the kernel's reach
+// held at rest) has a smaller offset, 0.60 dx at R1 = 8 (it is at rest and the outer wall turns; the outer
+// offset is then not meaningful, as the box's corners outside the outer rings do not turn with it).
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <vector>
 
 #include "RestingPeriodicFluid.h"
 #include "palabos-ibm/fluid/Fluid.h"
 #include "palabos-ibm/ibm/ImmersedBoundary.h"
+#include "palabos-ibm/rigid/SolidCore.h"
 
 namespace pibm {
 namespace {
@@ -58,9 +63,13 @@ void appendRing(std::vector<Marker>& markers, double cx, double cy, double radiu
         }
 }
 
-RingResult circularCouette(double tau, double r1, double r2, double spacing, double retraction) {
-    constexpr int innerLayers = 4, outerLayers = 2;
-    const double omega = 0.02 / r1;  // wall speed 0.02
+// solidCore: the inner wall is flowPastObstacle's obstacle.solidCore body instead, one ring with the nodes
+// inside it that no kernel reaches held at rest (SolidCore.h); it is at rest and the outer wall turns.
+RingResult circularCouette(double tau, double r1, double r2, double spacing, double retraction,
+                           bool solidCore = false) {
+    const int innerLayers = solidCore ? 1 : 4, outerLayers = 2;
+    const double omega = 0.02 / r1;  // wall speed 0.02 (of the inner wall, or at R1 of the outer one)
+    const double innerOmega = solidCore ? 0.0 : omega, outerOmega = solidCore ? omega : 0.0;
     const auto half = static_cast<plb::plint>(std::ceil(r2 + retraction + outerLayers + 3.0));
     const plb::plint n = 2 * half, nz = 4;
     const double cx = static_cast<double>(half) - 0.5 + 0.25, cy = static_cast<double>(half) - 0.5 + 0.125;
@@ -70,15 +79,23 @@ RingResult circularCouette(double tau, double r1, double r2, double spacing, dou
     auto ib = makeImmersedBoundary(*fluid, p);
     std::vector<Marker> markers;
     for (int j = 0; j < innerLayers && r1 - retraction - j >= 1.0; ++j)  // the inside, down to 1 dx
-        appendRing(markers, cx, cy, r1 - retraction - j, omega, 0, spacing, nz);
+        appendRing(markers, cx, cy, r1 - retraction - j, innerOmega, 0, spacing, nz);
     for (int j = 0; j < outerLayers; ++j)
-        appendRing(markers, cx, cy, r2 + retraction + j, 0.0, 1, spacing, nz);
+        appendRing(markers, cx, cy, r2 + retraction + j, outerOmega, 1, spacing, nz);
     ib->setMarkers(markers);
+    std::unique_ptr<SolidCore> core;
+    if (solidCore) {
+        const double rm = r1 - retraction;
+        const InsideTest inside = [&](double x, double y, double) { return std::hypot(x - cx, y - cy) < rm; };
+        core = makeSolidCore(*fluid, solidCoreNodes(inside, markers, p.kernel.halfWidth(), fluid->domain(),
+                                                    {0, 0, static_cast<long>(nz)}));
+    }
     const double nu = (tau - 0.5) / 3.0;
     const double gap = r2 - r1;
     const long steps = std::lround(1.5 * gap * gap / nu);  // slowest mode: exp(-pi^2 nu t / gap^2)
     for (long s = 0; s < steps; ++s) {
         fluid->collideAndStream();
+        if (core) core->apply();
         ib->applyForcing();
     }
     const std::vector<Vec3> u = fluid->velocities(plb::Box3D(0, n - 1, 0, n - 1, 0, 0));
@@ -103,8 +120,9 @@ RingResult circularCouette(double tau, double r1, double r2, double spacing, dou
     const double a = (sur * s11 - su1 * sr1) / det;
     const double b = (srr * su1 - sr1 * sur) / det;
     RingResult result;
-    result.innerOffset = std::sqrt(b / (omega - a)) - r1;
-    result.outerOffset = r2 - std::sqrt(-b / a);
+    // The effective walls move with their body: u_theta(R1e) = innerOmega R1e, u_theta(R2e) = outerOmega R2e.
+    result.innerOffset = std::sqrt(b / (innerOmega - a)) - r1;
+    result.outerOffset = r2 - std::sqrt(b / (outerOmega - a));
     for (const auto& f : fitted)
         result.residual = std::max(result.residual, std::abs(f[1] - (a * f[0] + b / f[0])) / (omega * r1));
     return result;
@@ -133,6 +151,29 @@ TEST_P(CurvedWallOffset, RetractionByTheRingOffsetMovesTheWallOntoTheSurface) {
 INSTANTIATE_TEST_SUITE_P(SpacingAndRadius, CurvedWallOffset,
                          ::testing::Values(std::array<double, 2>{1.0, 4.0}, std::array<double, 2>{0.5, 4.0},
                                            std::array<double, 2>{1.0, 8.0}));
+
+}  // namespace
+}  // namespace pibm
+
+namespace pibm {
+namespace {
+
+// The same for flowPastObstacle's obstacle.solidCore body at R1 = 8 (D = 16), 1 dx spacing: the offset of one
+// ring with a solid core, the retraction that the cylinder with a core should use (docs/ibm.md, session 8).
+TEST(CurvedWallOffsetSolidCore, RetractionByTheRingOffsetMovesTheWallOntoTheSurface) {
+    const double tau = 0.74, gap = 10.0, r1 = 8.0;
+    const RingResult plain = circularCouette(tau, r1, r1 + gap, 1.0, 0.0, true);
+    const RingResult retracted = circularCouette(tau, r1, r1 + gap, 1.0, plain.innerOffset, true);
+    if (plb::global::mpi().isMainProcessor())
+        std::printf(
+            "[ ring + core ] R1 %.0f, spacing 1 dx: offsets inner %.3f, outer %.3f dx (fit residual %.1e); "
+            "retracted by %.3f: inner %.3f, outer %.3f dx\n",
+            r1, plain.innerOffset, plain.outerOffset, plain.residual, plain.innerOffset,
+            retracted.innerOffset, retracted.outerOffset);
+    EXPECT_LT(plain.residual, 0.05);
+    EXPECT_GT(plain.innerOffset, 0.25);
+    EXPECT_NEAR(retracted.innerOffset, 0.0, 0.3);
+}
 
 }  // namespace
 }  // namespace pibm
