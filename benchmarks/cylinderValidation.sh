@@ -7,8 +7,12 @@
 #
 # Reference (reference.md sec. 4; Tritton 1959, Dennis & Chang 1970, Williamson 1996): unconfined
 # Re = 20: C_D 2.00-2.09, L_w 0.91-0.94 D; Re = 40: C_D 1.50-1.58, L_w 2.10-2.35 D; Re = 100: St
-# 0.164-0.166, C_D 1.33-1.36 (diffuse-interface IB 1.38-1.45). Domain: inflow 8 D upstream, outflow 16 D
-# downstream, far-field velocity faces 20 D apart (blockage 5 %), span 4 cells (periodic).
+# 0.164-0.166, C_D 1.33-1.36 (diffuse-interface IB 1.38-1.45).
+# The re20 / re40 / re100 sets run the method of docs/ibm.md, session 8, at D = 16, u = 0.1: the solid core,
+# the markers retracted by the solid-core body's measured offset (0.60 dx at R1 = 8, ibmCurvedWallOffsetTests),
+# absorbing layers of 2 D. Steady cases in the large domain (16 D up / 24 D down / 20 D wide), Re = 100 in
+# 8 / 16 / 20 D. The order set keeps session 5's plain markers in the default domain (8 / 16 / 20 D).
+# Far-field velocity faces (blockage 5 %), span 4 cells (periodic).
 # Prints one line per run and writes <out-dir>/results.txt.
 set -euo pipefail
 build=${1:-build-ibm}
@@ -37,12 +41,13 @@ print("%-12s C_D=%s L_w=%s St=%s C_L=%s slip=%s wall=%ss  %s" % (sys.argv[2], f(
 PY
 }
 common="domain.upstream=8 domain.downstream=16 domain.width=20"
+method="numerics.resolution=16 numerics.latticeVelocity=0.1 obstacle.solidCore=true obstacle.retraction=0.6 domain.absorbing=2"
+large="domain.upstream=16 domain.downstream=24 domain.width=20"
 for set in $sets; do
   case $set in
-    re20)  run re20_D20  $common flow.Re=20  numerics.resolution=20 numerics.latticeVelocity=0.05 numerics.endTime=40 ;;
-    re40)  run re40_D20  $common flow.Re=40  numerics.resolution=20 numerics.latticeVelocity=0.05 numerics.endTime=60 ;;
-    re100) run re100_D20 $common flow.Re=100 numerics.resolution=20 numerics.latticeVelocity=0.05 numerics.endTime=200 \
-             numerics.settledFrom=0.6 flow.perturbation=0.5 ;;
+    re20)  run re20_D16  $method $large flow.Re=20 numerics.endTime=30 ;;
+    re40)  run re40_D16  $method $large flow.Re=40 numerics.endTime=40 ;;
+    re100) run re100_D16 $method $common flow.Re=100 numerics.endTime=60 flow.perturbation=0.5 ;;
     order) for d in $resolutions; do
              run "order_D$d" $common flow.Re=20 numerics.resolution="$d" numerics.latticeVelocity=0.1 numerics.endTime=30
            done
