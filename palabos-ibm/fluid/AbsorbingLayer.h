@@ -5,6 +5,12 @@
 // largest sigma where layers overlap, at edges and corners). A relaxation ("sponge") layer toward the free
 // stream in the manner of Israeli & Orszag (1981), as used for lattice Boltzmann far fields by Xu & Sagaut
 // (2013, JCP 245): the quadratic ramp keeps the reflection from the layer itself small.
+// With a memory of M steps the target is instead the node's own running mean of its populations,
+// fbar <- fbar + (f - fbar) / M, then f <- f - sigma(x) (f - fbar): selective frequency damping
+// (Akervik et al. 2006, Phys. Fluids 18, 068102) confined to the layers. Waves and vortices faster than
+// M steps are damped as before, but a steady flow is left exactly as it is (f = fbar), stress included, so
+// the layers no longer hold the far field at the free stream (which confines the flow like a narrower
+// domain). Each block's clone keeps the mean of its own slab, set from the populations at its first step.
 #pragma once
 
 #include <algorithm>
@@ -22,8 +28,11 @@ public:
     using D = Descriptor<double>;
     // domain: the lattice's bounding box; widths per face (XMin, XMax, YMin, ...), in cells.
     AbsorbingLayerFunctional(const plb::Box3D& domain, const std::array<int, 6>& widths, double strength,
-                             const std::array<double, 3>& farVelocity)
-        : domain_(domain), widths_(widths), strength_(strength) {
+                             const std::array<double, 3>& farVelocity, double memorySteps)
+        : domain_(domain),
+          widths_(widths),
+          strength_(strength),
+          rate_(memorySteps > 0.0 ? 1.0 / memorySteps : 0.0) {
         const plb::Array<double, 3> j(farVelocity[0], farVelocity[1], farVelocity[2]);
         const double jSqr = j[0] * j[0] + j[1] * j[1] + j[2] * j[2];
         const double rhoBar = D::rhoBar(1.0);
@@ -32,6 +41,10 @@ public:
                 plb::dynamicsTemplates<double, Descriptor>::bgk_ma2_equilibrium(a, rhoBar, 1.0, j, jSqr);
     }
     void process(plb::Box3D box, plb::BlockLattice3D<double, Descriptor>& lattice) override {
+        if (rate_ > 0.0) {
+            relaxTowardMean(box, lattice);
+            return;
+        }
         const plb::Dot3D l = lattice.getLocation();
         for (plb::plint x = box.x0; x <= box.x1; ++x)
             for (plb::plint y = box.y0; y <= box.y1; ++y)
@@ -49,6 +62,33 @@ public:
     }
 
 private:
+    void relaxTowardMean(const plb::Box3D& box, plb::BlockLattice3D<double, Descriptor>& lattice) {
+        const bool fresh = !(box.x0 == meanBox_.x0 && box.x1 == meanBox_.x1 && box.y0 == meanBox_.y0 &&
+                             box.y1 == meanBox_.y1 && box.z0 == meanBox_.z0 && box.z1 == meanBox_.z1) ||
+                           mean_.empty();
+        if (fresh) {
+            meanBox_ = box;
+            mean_.assign(static_cast<std::size_t>(box.nCells() * D::q), 0.0);
+        }
+        const plb::Dot3D l = lattice.getLocation();
+        std::size_t i = 0;
+        for (plb::plint x = box.x0; x <= box.x1; ++x)
+            for (plb::plint y = box.y0; y <= box.y1; ++y)
+                for (plb::plint z = box.z0; z <= box.z1; ++z, i += D::q) {
+                    plb::Cell<double, Descriptor>& cell = lattice.get(x, y, z);
+                    double* mean = &mean_[i];
+                    if (fresh) {
+                        for (plb::plint a = 0; a < D::q; ++a) mean[a] = cell[a];
+                        continue;
+                    }
+                    const double sigma = strengthAt({x + l.x, y + l.y, z + l.z});
+                    for (plb::plint a = 0; a < D::q; ++a) {
+                        mean[a] += rate_ * (cell[a] - mean[a]);
+                        cell[a] -= sigma * (cell[a] - mean[a]);
+                    }
+                }
+    }
+
     double strengthAt(const std::array<plb::plint, 3>& p) const {
         const plb::plint lo[3] = {domain_.x0, domain_.y0, domain_.z0};
         const plb::plint hi[3] = {domain_.x1, domain_.y1, domain_.z1};
@@ -68,7 +108,10 @@ private:
     plb::Box3D domain_;
     std::array<int, 6> widths_;
     double strength_;
+    double rate_;  // 1 / memory in steps; 0: relax toward the free stream's equilibrium
     std::array<double, D::q> equilibrium_{};
+    plb::Box3D meanBox_;
+    std::vector<double> mean_;  // running mean of the populations over meanBox_, D::q per node
 };
 
 }  // namespace detail

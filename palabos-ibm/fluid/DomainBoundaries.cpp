@@ -60,6 +60,7 @@ std::string DomainBoundaries::inconsistency() const {
                    toString(static_cast<Face>(2 * axis + 1)) + " must both be periodic or neither";
         }
     }
+    if (absorbingMemory < 0.0) return "negative absorbing memory";
     for (int f = 0; f < 6; ++f) {
         if (sponge[f] < 0) return "face " + toString(static_cast<Face>(f)) + ": negative sponge width";
         if (absorbing[f] < 0) return "face " + toString(static_cast<Face>(f)) + ": negative absorbing width";

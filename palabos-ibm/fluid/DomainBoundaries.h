@@ -45,6 +45,10 @@ struct DomainBoundaries {
     // domain (a wake's lift radiates them).
     std::array<int, 6> absorbing{0, 0, 0, 0, 0, 0};
     double absorbingStrength = 0.1;
+    // With absorbingMemory > 0 (steps) the layers relax instead toward each node's running mean of its
+    // populations over about that many steps: they damp what changes faster than that (waves, vortices)
+    // and leave a steady flow untouched, so that they do not hold the far field at the free stream.
+    double absorbingMemory = 0.0;
 
     // A stream along +x: imposed inflow (speed, lattice units) on xMin, `outlet` on xMax with a sponge of
     // outletSponge cells before it, `lateral` on the y and z faces; z periodic instead when periodicSpan (a

@@ -301,10 +301,10 @@ void PalabosFluid<Descriptor>::setBoundaries(const DomainBoundaries& boundaries)
                 *shi[axis] = std::min(*hi[axis], *lo[axis] + width - 1);
             else
                 *slo[axis] = std::max(*lo[axis], *hi[axis] - width + 1);
-            plb::integrateProcessingFunctional(
-                new detail::AbsorbingLayerFunctional<Descriptor>(
-                    d, boundaries.absorbing, boundaries.absorbingStrength, boundaries.inflowVelocity),
-                slab, lattice_);
+            plb::integrateProcessingFunctional(new detail::AbsorbingLayerFunctional<Descriptor>(
+                                                   d, boundaries.absorbing, boundaries.absorbingStrength,
+                                                   boundaries.inflowVelocity, boundaries.absorbingMemory),
+                                               slab, lattice_);
         }
         for (int side = 0; side < 2; ++side) {
             const int width = boundaries.absorbing[static_cast<std::size_t>(2 * axis + side)];

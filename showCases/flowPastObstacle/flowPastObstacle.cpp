@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 // flowPastObstacle: uniform flow past an immersed-boundary obstacle (multi-direct forcing), a cylinder
 // across a thin periodic span (quasi-2D) or a sphere. Lengths in D, times in D/U. Inflow at x = 0
-// (velocity U), outflow at x = L, lateral faces far-field (velocity U) or periodic. Writes forces.csv
+// (velocity U), outflow at x = L, lateral faces far-field (velocity U), periodic, or open (pressure: density
+// 1, the displaced fluid leaves sideways; with absorbing layers toward a running mean). Writes forces.csv
 // (C_D, C_L, slip per sample) and summary.json: drag_coefficient, lift_coefficient (means over the
 // settled part), strouhal (null without shedding), wake_length (D, from the centre line at the end,
 // measured from the surface, not from the markers when obstacle.retraction moves them inside; the
@@ -93,7 +94,12 @@ SceneSchema flowPastObstacleSchema() {
         .byDefault("20")
         .describe("lateral size in D (blockage D/width; 20: 5 %)");
     schema.integer("domain.span").atLeast(1).byDefault("4").describe("cylinder span in cells (periodic)");
-    schema.choice("domain.lateral", {"velocity", "periodic"}).byDefault("velocity");
+    schema.choice("domain.lateral", {"velocity", "periodic", "pressure"})
+        .byDefault("velocity")
+        .describe(
+            "velocity: the free stream U (confines like a wall at small widths); periodic; pressure: fixed "
+            "density 1, so that the displaced fluid may leave sideways (pair it with "
+            "domain.absorbingMemory)");
     schema.choice("domain.outlet", {"outflow", "pressure"})
         .byDefault("outflow")
         .describe("outflow: zero gradient; pressure: fixed density 1 (at Re 40, D 8 it needs a sponge)");
@@ -107,6 +113,12 @@ SceneSchema flowPastObstacleSchema() {
         .describe(
             "absorbing layers on the inflow, lateral and outflow faces, in D (0: none): they relax the flow "
             "toward the free stream and absorb the pressure waves a shedding wake radiates");
+    schema.real("domain.absorbingMemory")
+        .atLeast(0)
+        .byDefault("0")
+        .describe(
+            "in D/U (0: relax toward the free stream): relax toward each node's running mean over this "
+            "time instead, which damps waves and vortices but leaves a steady far field free");
     schema.real("flow.perturbation")
         .atLeast(0)
         .byDefault("0")
@@ -418,6 +430,10 @@ int run(int argc, char** argv) {
         static_cast<double>(absorbingCells) > (std::min({upstream, downstream, 0.5 * width}) - 2.0) * n)
         throw scene.error("domain.absorbing", "reaches within 2 D of the obstacle",
                           "at most 2 D less than domain.upstream, domain.downstream and domain.width / 2");
+    const double memory = scene.real("domain.absorbingMemory");
+    if (memory > 0.0 && absorbingCells == 0)
+        throw scene.error("domain.absorbingMemory", "has no layers to act on (domain.absorbing is 0)",
+                          "0, or a positive domain.absorbing");
     if (static_cast<double>(spongeCells) > (downstream - 2.0) * n)
         throw scene.error("domain.sponge", "reaches within 2 D of the obstacle",
                           "at most domain.downstream - 2");
@@ -437,6 +453,10 @@ int run(int argc, char** argv) {
 
     if (!dryRun) context.openOutput();
     for (const std::string& w : warnings) context.log().warn(w);
+    if (scene.string("domain.lateral") == "pressure" && absorbingCells > 0 && memory == 0.0)
+        context.log().warn(
+            "domain.lateral = pressure with absorbing layers toward the free stream: the layers hold the "
+            "lateral outflow at zero again; set domain.absorbingMemory (5 D/U) to leave it free");
     if (blockage > 0.05 + 1e-12)
         context.log().warn("blockage " + std::to_string(100.0 * blockage) + " % (> 5 %) raises the drag");
     context.recordUnits(units);
@@ -447,6 +467,7 @@ int run(int argc, char** argv) {
                                   parseFaceCondition(scene.string("domain.outlet")), spongeCells);
     for (Face face : {Face::XMin, Face::XMax, Face::YMin, Face::YMax})
         boundaries.absorbingCells(face) = absorbingCells;
+    if (memory > 0.0) boundaries.absorbingMemory = static_cast<double>(stepsFor(memory, units));
     if (!cylinder)
         for (Face face : {Face::ZMin, Face::ZMax}) boundaries.absorbingCells(face) = absorbingCells;
     fluid->setBoundaries(boundaries);
@@ -493,9 +514,14 @@ int run(int argc, char** argv) {
     const RigidCheckpoint checkpoint(context, *fluid, *ib, "forces.csv");
     std::map<std::string, std::vector<double>> samples{{"t", {}}, {"cd", {}}, {"cl", {}}, {"slip", {}}};
     long firstStep = 1;
-    if (!restart.empty() && !dryRun)
+    if (!restart.empty() && !dryRun) {
         firstStep = checkpoint.restore(
             restart, [&](long) { return markers; }, samples);
+        if (boundaries.absorbingMemory > 0.0)
+            context.log().warn(
+                "the absorbing layers' running mean is not in the checkpoint: it restarts from the "
+                "restored populations, so this run is close to, not identical with, an unbroken one");
+    }
     const double area = cylinder ? n * static_cast<double>(nz) : frontal * n * n;
     const double dynamicLoad = 0.5 * uLattice * uLattice * area;
 
@@ -509,7 +535,13 @@ int run(int argc, char** argv) {
     StagePipeline& pipeline = context.pipeline();
     // The absorbing layers run inside collide-and-stream (an internal processor of the lattice).
     const std::string layers =
-        absorbingCells > 0 ? ", absorbing layers " + std::to_string(absorbingCells) + " cells" : "";
+        absorbingCells == 0
+            ? ""
+            : ", absorbing layers " + std::to_string(absorbingCells) + " cells" +
+                  (boundaries.absorbingMemory > 0.0
+                       ? " (toward a " + std::to_string(std::lround(boundaries.absorbingMemory)) +
+                             "-step mean)"
+                       : "");
     pipeline.add("collide-and-stream", model.describe() + layers, [&](long) { fluid->collideAndStream(); });
     addFluidWatch(pipeline, *fluid, watch);
     if (core)

@@ -25,13 +25,18 @@
         <downstream>16</downstream>     <!-- D -->
         <width>20</width>               <!-- D: blockage 5 % -->
         <span>4</span>                  <!-- cylinder span, cells -->
-        <lateral>velocity</lateral>     <!-- velocity (far field U) | periodic -->
+        <lateral>velocity</lateral>     <!-- velocity (far field U) | periodic | pressure (density 1: the
+                                             displaced fluid may leave sideways; pair it with
+                                             absorbingMemory; docs/ibm.md, session 10) -->
         <outlet>outflow</outlet>        <!-- outflow (zero gradient) | pressure (fixed density; use a sponge) -->
         <sponge>0</sponge>              <!-- viscosity sponge before the outlet, D -->
         <absorbing>0</absorbing>        <!-- absorbing layers on the inflow, lateral and outflow faces, D; use 2
                                              for shedding (Re >= 50): without them the faces reflect the
                                              wake's pressure waves into standing waves that lock the
                                              shedding (docs/ibm.md, session 8) -->
+        <absorbingMemory>0</absorbingMemory> <!-- D/U; 0: the layers relax toward the free stream; > 0:
+                                             toward each node's running mean over this time, which
+                                             leaves a steady far field free (use 5) -->
     </domain>
     <ibm>
         <iterations>5</iterations>

@@ -9,7 +9,15 @@
 //  - Without layers the walls reflect the pulses, which are back near the centre 60 steps before 2 L / c_s
 //    (35 cells either side of it): their |u| is still above 50 % of the outgoing pulse's (what the walls
 //    return, less the further viscous spreading, a factor 0.67 here).
-//  - With 32-cell layers (strength 0.1) at both walls, less than 5 % of it comes back.
+//  - With 32-cell layers (strength 0.1) at both walls, less than 5 % of it comes back, whether they relax
+//    toward the free stream or toward their running mean over 2000 steps (absorbingMemory: the pulse
+//    passes a node in about 20 steps, so the mean barely follows it).
+//  - A steady flow with stress, body-force-driven Poiseuille flow between half-way bounce-back walls at
+//    tau = 1/2 + sqrt(3/16), is exact to round-off (He et al. 1997; tests/fluid/poiseuilleTest.cpp). With
+//    6-cell layers toward the running mean along both walls it stays exact (1e-6 of u_max): at steady state
+//    the mean equals the populations, so the layers do nothing. Layers toward the free stream (here the
+//    fluid at rest) instead drag the profile down by more than 10 %: that is the confinement that the
+//    running mean removes from a far field.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -25,7 +33,7 @@ namespace {
 constexpr plb::plint nx = 300, x0 = 150;
 constexpr double amplitude = 1e-3, cs = 0.57735026918962576, tau = 0.6, nu = (tau - 0.5) / 3.0, width = 4.0;
 
-std::unique_ptr<Fluid> pulseBox(int layer) {
+std::unique_ptr<Fluid> pulseBox(int layer, double memory) {
     FluidModel model;
     model.lattice = LatticeKind::D3Q19;
     model.omega = 1.0 / tau;
@@ -33,6 +41,7 @@ std::unique_ptr<Fluid> pulseBox(int layer) {
     DomainBoundaries walls;
     walls[Face::XMin] = walls[Face::XMax] = FaceCondition::Velocity;  // inflowVelocity 0: closed
     walls.absorbingCells(Face::XMin) = walls.absorbingCells(Face::XMax) = layer;
+    walls.absorbingMemory = memory;
     fluid->setBoundaries(walls);
     fluid->initialize([](plb::plint x, plb::plint, plb::plint, double& rho, Vec3& u) {
         const double d = static_cast<double>(x - x0);
@@ -52,8 +61,8 @@ std::pair<double, plb::plint> peak(Fluid& fluid, plb::plint from, plb::plint to)
 }
 
 // |u| back at the centre after the pulses' round trip to the walls, relative to the outgoing pulse's.
-double returned(int layer) {
-    auto fluid = pulseBox(layer);
+double returned(int layer, double memory = 0.0) {
+    auto fluid = pulseBox(layer, memory);
     for (int step = 0; step < 100; ++step) fluid->collideAndStream();
     const auto outgoing = peak(*fluid, x0 + 1, nx - 40);
     EXPECT_NEAR(static_cast<double>(outgoing.second), x0 + cs * 100.0, 1.5);
@@ -63,7 +72,8 @@ double returned(int layer) {
     for (long step = 100; step < roundTrip; ++step) fluid->collideAndStream();
     const double fraction = peak(*fluid, 40, nx - 41).first / outgoing.first;
     if (plb::global::mpi().isMainProcessor())
-        std::printf("[ absorbing ] layer %d cells: %.4f of the outgoing pulse comes back\n", layer, fraction);
+        std::printf("[ absorbing ] layer %d cells, memory %g steps: %.4f of the outgoing pulse comes back\n",
+                    layer, memory, fraction);
     return fraction;
 }
 
@@ -73,6 +83,50 @@ TEST(AbsorbingLayer, WallsReflectPressureWavesWithoutIt) {
 
 TEST(AbsorbingLayer, AbsorbsPressureWaves) {
     EXPECT_LT(returned(32), 0.05);
+}
+
+TEST(AbsorbingLayer, AbsorbsPressureWavesTowardItsRunningMean) {
+    EXPECT_LT(returned(32, 2000.0), 0.05);
+}
+
+// Max |u - u_exact| / u_max of Poiseuille flow with `layer`-cell absorbing layers on both walls.
+double poiseuilleErrorWithLayers(int layer, double memory) {
+    const double tau = 0.5 + std::sqrt(3.0 / 16.0), nuP = (tau - 0.5) / 3.0;
+    const plb::plint px = 4, py = 18, pz = 4;  // bounce-back nodes at y = 0 and y = py - 1
+    const double y0 = 0.5, y1 = static_cast<double>(py) - 1.5, height = y1 - y0, uMax = 0.01;
+    const double force = 8.0 * nuP * uMax / (height * height);
+    FluidModel model;
+    model.lattice = LatticeKind::D3Q19;
+    model.omega = 1.0 / tau;
+    model.forced = true;
+    model.bodyForce = {force, 0.0, 0.0};
+    auto fluid = makeFluid(model, px, py, pz);
+    DomainBoundaries walls;  // periodic in x and z
+    walls[Face::YMin] = walls[Face::YMax] = FaceCondition::NoSlip;
+    walls.absorbingCells(Face::YMin) = walls.absorbingCells(Face::YMax) = layer;
+    walls.absorbingMemory = memory;
+    fluid->setBoundaries(walls);
+    fluid->initialize(1.0, {0.0, 0.0, 0.0});
+    for (int step = 0; step < 20000; ++step) fluid->collideAndStream();
+    const std::vector<Vec3> u = fluid->velocities(plb::Box3D(1, 1, 1, py - 2, 1, 1));
+    double error = 0.0;
+    for (plb::plint y = 1; y <= py - 2; ++y) {
+        const double yy = static_cast<double>(y);
+        const double exact = force / (2.0 * nuP) * (yy - y0) * (y1 - yy);
+        error = std::max(error, std::abs(u[static_cast<std::size_t>(y - 1)][0] - exact) / uMax);
+    }
+    if (plb::global::mpi().isMainProcessor())
+        std::printf("[ absorbing ] Poiseuille, %d-cell layers, memory %g steps: error %.3g of u_max\n", layer,
+                    memory, error);
+    return error;
+}
+
+TEST(AbsorbingLayer, RunningMeanLeavesASteadyFlowAlone) {
+    EXPECT_LT(poiseuilleErrorWithLayers(6, 200.0), 1e-6);
+}
+
+TEST(AbsorbingLayer, FreeStreamTargetConfinesASteadyFlow) {
+    EXPECT_GT(poiseuilleErrorWithLayers(6, 0.0), 0.1);
 }
 
 }  // namespace

@@ -85,7 +85,11 @@ add_test(NAME badInput_absorbingTooThick
 add_test(NAME badInput_spanBelowKernel
          COMMAND bash ${PROJECT_SOURCE_DIR}/tests/mpi/badInput.sh ${fpo} ${CMAKE_CURRENT_BINARY_DIR}/badSpan
                  "domain.span.*narrower than the peskin4 kernel's support" @${fpoScene} domain.span=2)
-set_tests_properties(badInput_solidCoreOnStl badInput_absorbingTooThick badInput_spanBelowKernel PROPERTIES TIMEOUT 60)
+add_test(NAME badInput_absorbingMemoryWithoutLayers
+         COMMAND bash ${PROJECT_SOURCE_DIR}/tests/mpi/badInput.sh ${fpo} ${CMAKE_CURRENT_BINARY_DIR}/badAbsorbingMemory
+                 "domain.absorbingMemory.*has no layers to act on" @${fpoScene} domain.absorbingMemory=5)
+set_tests_properties(badInput_solidCoreOnStl badInput_absorbingTooThick badInput_spanBelowKernel
+                     badInput_absorbingMemoryWithoutLayers PROPERTIES TIMEOUT 60)
 
 # Checkpoint and restart (issue 7): N + restart + N against 2N, bit-identical on 1 rank, 1e-12 when the
 # second half runs on 2; the cylinder (forces.csv) and the rotating impeller (torque.csv: its phase comes
