@@ -13,7 +13,7 @@
 //    toward the free stream or toward their running mean over 2000 steps (absorbingMemory: the pulse
 //    passes a node in about 20 steps, so the mean barely follows it).
 //  - A steady flow with stress, body-force-driven Poiseuille flow between half-way bounce-back walls at
-//    tau = 1/2 + sqrt(3/16), is exact to round-off (He et al. 1997; tests/fluid/poiseuilleTest.cpp). With
+//    tau = 1/2 + sqrt(3/16), is exact to round-off (He et al. 1997; tests/fluid/PoiseuilleChannel.h). With
 //    6-cell layers toward the running mean along both walls it stays exact (1e-6 of u_max): at steady state
 //    the mean equals the populations, so the layers do nothing. Layers toward the free stream (here the
 //    fluid at rest) instead drag the profile down by more than 10 %: that is the confinement that the
@@ -24,6 +24,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "PoiseuilleChannel.h"
 #include "palabos-ibm/fluid/Fluid.h"
 #include "palabos-ibm/fluid/Palabos.h"
 
@@ -89,32 +90,18 @@ TEST(AbsorbingLayer, AbsorbsPressureWavesTowardItsRunningMean) {
     EXPECT_LT(returned(32, 2000.0), 0.05);
 }
 
-// Max |u - u_exact| / u_max of Poiseuille flow with `layer`-cell absorbing layers on both walls.
+// Max |u - u_exact| / u_max of Poiseuille flow (tests/fluid/PoiseuilleChannel.h) with `layer`-cell absorbing
+// layers on both walls.
 double poiseuilleErrorWithLayers(int layer, double memory) {
-    const double tau = 0.5 + std::sqrt(3.0 / 16.0), nuP = (tau - 0.5) / 3.0;
-    const plb::plint px = 4, py = 18, pz = 4;  // bounce-back nodes at y = 0 and y = py - 1
-    const double y0 = 0.5, y1 = static_cast<double>(py) - 1.5, height = y1 - y0, uMax = 0.01;
-    const double force = 8.0 * nuP * uMax / (height * height);
-    FluidModel model;
-    model.lattice = LatticeKind::D3Q19;
-    model.omega = 1.0 / tau;
-    model.forced = true;
-    model.bodyForce = {force, 0.0, 0.0};
-    auto fluid = makeFluid(model, px, py, pz);
-    DomainBoundaries walls;  // periodic in x and z
-    walls[Face::YMin] = walls[Face::YMax] = FaceCondition::NoSlip;
+    const PoiseuilleChannel channel;
+    auto fluid = makeFluid(channel.model(LatticeKind::D3Q19), channel.nx, channel.ny, channel.nz);
+    DomainBoundaries walls = PoiseuilleChannel::walls();
     walls.absorbingCells(Face::YMin) = walls.absorbingCells(Face::YMax) = layer;
     walls.absorbingMemory = memory;
     fluid->setBoundaries(walls);
     fluid->initialize(1.0, {0.0, 0.0, 0.0});
     for (int step = 0; step < 20000; ++step) fluid->collideAndStream();
-    const std::vector<Vec3> u = fluid->velocities(plb::Box3D(1, 1, 1, py - 2, 1, 1));
-    double error = 0.0;
-    for (plb::plint y = 1; y <= py - 2; ++y) {
-        const double yy = static_cast<double>(y);
-        const double exact = force / (2.0 * nuP) * (yy - y0) * (y1 - yy);
-        error = std::max(error, std::abs(u[static_cast<std::size_t>(y - 1)][0] - exact) / uMax);
-    }
+    const double error = channel.error(*fluid);
     if (plb::global::mpi().isMainProcessor())
         std::printf("[ absorbing ] Poiseuille, %d-cell layers, memory %g steps: error %.3g of u_max\n", layer,
                     memory, error);
