@@ -10,11 +10,15 @@
 // (Akervik et al. 2006, Phys. Fluids 18, 068102) confined to the layers. Waves and vortices faster than
 // M steps are damped as before, but a steady flow is left exactly as it is (f = fbar), stress included, so
 // the layers no longer hold the far field at the free stream (which confines the flow like a narrower
-// domain). Each block's clone keeps the mean of its own slab, set from the populations at its first step.
+// domain). Each block's clone keeps the mean of its own slab. It takes the mean afresh from the populations
+// whenever `epoch` differs from the value it last saw: the fluid raises it whenever it sets the populations
+// anew (initialize, load from a checkpoint).
 #pragma once
 
 #include <algorithm>
 #include <array>
+#include <memory>
+#include <utility>
 #include <vector>
 
 #include "palabos-ibm/fluid/Palabos.h"
@@ -28,11 +32,13 @@ public:
     using D = Descriptor<double>;
     // domain: the lattice's bounding box; widths per face (XMin, XMax, YMin, ...), in cells.
     AbsorbingLayerFunctional(const plb::Box3D& domain, const std::array<int, 6>& widths, double strength,
-                             const std::array<double, 3>& farVelocity, double memorySteps)
+                             const std::array<double, 3>& farVelocity, double memorySteps,
+                             std::shared_ptr<const long> epoch)
         : domain_(domain),
           widths_(widths),
           strength_(strength),
-          rate_(memorySteps > 0.0 ? 1.0 / memorySteps : 0.0) {
+          rate_(memorySteps > 0.0 ? 1.0 / memorySteps : 0.0),
+          epoch_(std::move(epoch)) {
         const plb::Array<double, 3> j(farVelocity[0], farVelocity[1], farVelocity[2]);
         const double jSqr = j[0] * j[0] + j[1] * j[1] + j[2] * j[2];
         const double rhoBar = D::rhoBar(1.0);
@@ -65,9 +71,10 @@ private:
     void relaxTowardMean(const plb::Box3D& box, plb::BlockLattice3D<double, Descriptor>& lattice) {
         const bool fresh = !(box.x0 == meanBox_.x0 && box.x1 == meanBox_.x1 && box.y0 == meanBox_.y0 &&
                              box.y1 == meanBox_.y1 && box.z0 == meanBox_.z0 && box.z1 == meanBox_.z1) ||
-                           mean_.empty();
+                           mean_.empty() || *epoch_ != seenEpoch_;
         if (fresh) {
             meanBox_ = box;
+            seenEpoch_ = *epoch_;
             mean_.assign(static_cast<std::size_t>(box.nCells() * D::q), 0.0);
         }
         const plb::Dot3D l = lattice.getLocation();
@@ -112,6 +119,8 @@ private:
     std::array<double, D::q> equilibrium_{};
     plb::Box3D meanBox_;
     std::vector<double> mean_;  // running mean of the populations over meanBox_, D::q per node
+    std::shared_ptr<const long> epoch_;
+    long seenEpoch_ = -1;
 };
 
 }  // namespace detail

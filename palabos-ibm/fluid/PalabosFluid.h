@@ -53,6 +53,9 @@ private:
     std::unique_ptr<plb::OnLatticeBoundaryCondition3D<double, Descriptor>> boundaryCondition_;
     DomainBoundaries boundaries_;
     std::vector<plb::Box3D> outflowBoxes_;  // the nodes with a zero-gradient outflow condition
+    // Raised when the populations are set anew (initialize, load): the absorbing layers' clones then take
+    // their running means afresh from the populations.
+    std::shared_ptr<long> populationsEpoch_ = std::make_shared<long>(0);
 };
 
 }  // namespace pibm

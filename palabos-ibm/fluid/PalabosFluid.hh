@@ -153,6 +153,7 @@ void PalabosFluid<Descriptor>::load(const std::string& file) {
         plb::applyProcessingFunctional(new detail::DefineBoundaryVelocity<Descriptor>(), outflowBoxes_[i],
                                        lattice_, *velocity);
     }
+    ++*populationsEpoch_;
 }
 
 template <template <typename U> class Descriptor>
@@ -301,10 +302,11 @@ void PalabosFluid<Descriptor>::setBoundaries(const DomainBoundaries& boundaries)
                 *shi[axis] = std::min(*hi[axis], *lo[axis] + width - 1);
             else
                 *slo[axis] = std::max(*lo[axis], *hi[axis] - width + 1);
-            plb::integrateProcessingFunctional(new detail::AbsorbingLayerFunctional<Descriptor>(
-                                                   d, boundaries.absorbing, boundaries.absorbingStrength,
-                                                   boundaries.inflowVelocity, boundaries.absorbingMemory),
-                                               slab, lattice_);
+            plb::integrateProcessingFunctional(
+                new detail::AbsorbingLayerFunctional<Descriptor>(
+                    d, boundaries.absorbing, boundaries.absorbingStrength, boundaries.inflowVelocity,
+                    boundaries.absorbingMemory, populationsEpoch_),
+                slab, lattice_);
         }
         for (int side = 0; side < 2; ++side) {
             const int width = boundaries.absorbing[static_cast<std::size_t>(2 * axis + side)];
@@ -346,6 +348,7 @@ void PalabosFluid<Descriptor>::initialize(const InitialState& state) {
                                      plb::Array<double, 3>(u[0], u[1], u[2]));
         }
     }
+    ++*populationsEpoch_;
     lattice_.initialize();
 }
 

@@ -519,7 +519,7 @@ int run(int argc, char** argv) {
             restart, [&](long) { return markers; }, samples);
         if (boundaries.absorbingMemory > 0.0)
             context.log().warn(
-                "the absorbing layers' running mean is not in the checkpoint: it restarts from the "
+                "the absorbing layers' running mean is not in the checkpoint: it starts again from the "
                 "restored populations, so this run is close to, not identical with, an unbroken one");
     }
     const double area = cylinder ? n * static_cast<double>(nz) : frontal * n * n;

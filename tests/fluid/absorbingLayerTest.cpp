@@ -18,6 +18,9 @@
 //    the mean equals the populations, so the layers do nothing. Layers toward the free stream (here the
 //    fluid at rest) instead drag the profile down by more than 10 %: that is the confinement that the
 //    running mean removes from a far field.
+//  - A checkpoint of that steady flow, loaded into a fluid that was initialized at rest, goes on exactly
+//    (1e-6 of u_max after 50 steps): loading takes the layers' means afresh from the loaded populations.
+//    Means kept from the rest state would pull the flow near the walls toward rest by up to 10 % per step.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -27,6 +30,7 @@
 #include "PoiseuilleChannel.h"
 #include "palabos-ibm/fluid/Fluid.h"
 #include "palabos-ibm/fluid/Palabos.h"
+#include "tests/io/TestDirectory.h"
 
 namespace pibm {
 namespace {
@@ -90,16 +94,22 @@ TEST(AbsorbingLayer, AbsorbsPressureWavesTowardItsRunningMean) {
     EXPECT_LT(returned(32, 2000.0), 0.05);
 }
 
-// Max |u - u_exact| / u_max of Poiseuille flow (tests/fluid/PoiseuilleChannel.h) with `layer`-cell absorbing
-// layers on both walls.
-double poiseuilleErrorWithLayers(int layer, double memory) {
-    const PoiseuilleChannel channel;
+// Poiseuille flow (tests/fluid/PoiseuilleChannel.h) with `layer`-cell absorbing layers on both walls, at
+// rest.
+std::unique_ptr<Fluid> channelWithLayers(const PoiseuilleChannel& channel, int layer, double memory) {
     auto fluid = makeFluid(channel.model(LatticeKind::D3Q19), channel.nx, channel.ny, channel.nz);
     DomainBoundaries walls = PoiseuilleChannel::walls();
     walls.absorbingCells(Face::YMin) = walls.absorbingCells(Face::YMax) = layer;
     walls.absorbingMemory = memory;
     fluid->setBoundaries(walls);
     fluid->initialize(1.0, {0.0, 0.0, 0.0});
+    return fluid;
+}
+
+// Max |u - u_exact| / u_max of that flow after 20000 steps.
+double poiseuilleErrorWithLayers(int layer, double memory) {
+    const PoiseuilleChannel channel;
+    auto fluid = channelWithLayers(channel, layer, memory);
     for (int step = 0; step < 20000; ++step) fluid->collideAndStream();
     const double error = channel.error(*fluid);
     if (plb::global::mpi().isMainProcessor())
@@ -110,6 +120,21 @@ double poiseuilleErrorWithLayers(int layer, double memory) {
 
 TEST(AbsorbingLayer, RunningMeanLeavesASteadyFlowAlone) {
     EXPECT_LT(poiseuilleErrorWithLayers(6, 200.0), 1e-6);
+}
+
+TEST(AbsorbingLayer, RunningMeanStartsAgainFromALoadedCheckpoint) {
+    const PoiseuilleChannel channel;
+    const std::string file = test::freshTestDirectory("absorbingRestart") + "/fluid.dat";
+    {
+        auto steady = channelWithLayers(channel, 6, 200.0);
+        for (int step = 0; step < 20000; ++step) steady->collideAndStream();
+        ASSERT_LT(channel.error(*steady), 1e-6);
+        steady->save(file);
+    }
+    auto restarted = channelWithLayers(channel, 6, 200.0);  // its layers' means start from rest
+    restarted->load(file);
+    for (int step = 0; step < 50; ++step) restarted->collideAndStream();
+    EXPECT_LT(channel.error(*restarted), 1e-6);
 }
 
 TEST(AbsorbingLayer, FreeStreamTargetConfinesASteadyFlow) {
