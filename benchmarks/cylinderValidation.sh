@@ -9,14 +9,12 @@
 # Re = 20: C_D 2.00-2.09, L_w 0.91-0.94 D; Re = 40: C_D 1.50-1.58, L_w 2.10-2.35 D; Re = 100: St
 # 0.164-0.166, C_D 1.33-1.36 (diffuse-interface IB 1.38-1.45).
 # The re20 / re40 / re100 sets run the method of docs/ibm.md, session 8, at D = 16, u = 0.1: the solid core,
-# the markers retracted by the solid-core body's measured offset (0.60 dx at R1 = 8, ibmCurvedWallOffsetTests)
-# and absorbing layers of 2 D. Re 20 and 40 use session 10's open far field: pressure lateral faces, layers
-# toward a 5 D/U running mean, 64 D up / 24 D down / 20 D wide (1 802 240 cells; at D = 8 the width had
-# converged there, 20 -> 40 D changing C_D by 0.2 %, and 32 -> 64 D upstream lowered it by 1.2 %). Steady
-# cases report the mean over the last 10 %. Re 100 keeps session 9's wide velocity-faced box (32 / 24 / 40 D,
-# 2 293 760 cells, layers toward U); neither far field has been run with shedding at D = 16 yet.
-# Run times on 2 unloaded ranks at about 4 million cell updates per second: Re 20 about 40 min, Re 40 about
-# 45 min (measured, session 10), Re 100 about 90 min (estimated).
+# the markers retracted by the solid-core body's measured offset (0.60 dx at R1 = 8, ibmCurvedWallOffsetTests),
+# absorbing layers of 2 D, in the wide domain (32 D up / 24 D down / 40 D wide, blockage 2.5 %): session 9
+# measured the 16 / 24 / 20 D domain to raise C_D by 4 % at Re = 20 (docs/ibm.md). Steady cases report the
+# mean over the last 10 % (C_D still falls by 0.4 % per 5 D/U at t = 20-25). 2 293 760 cells; about 45 min
+# (Re 20), 60 min (Re 40) and 90 min (Re 100) on 2 unloaded ranks, estimated from the 4.1 million cell
+# updates per second measured there (Re 100 in this domain has not been run yet).
 # The order set keeps session 5's plain markers in the default domain (8 / 16 / 20 D).
 # Far-field velocity faces, span 4 cells (periodic).
 # Prints one line per run and writes <out-dir>/results.txt.
@@ -49,11 +47,10 @@ PY
 common="domain.upstream=8 domain.downstream=16 domain.width=20"
 method="numerics.resolution=16 numerics.latticeVelocity=0.1 obstacle.solidCore=true obstacle.retraction=0.6 domain.absorbing=2"
 wide="domain.upstream=32 domain.downstream=24 domain.width=40"
-open="domain.upstream=64 domain.downstream=24 domain.width=20 domain.lateral=pressure domain.absorbingMemory=5"
 for set in $sets; do
   case $set in
-    re20)  run re20_D16  $method $open flow.Re=20 numerics.endTime=32 numerics.settledFrom=0.9 ;;
-    re40)  run re40_D16  $method $open flow.Re=40 numerics.endTime=32 numerics.settledFrom=0.9 ;;
+    re20)  run re20_D16  $method $wide flow.Re=20 numerics.endTime=30 numerics.settledFrom=0.9 ;;
+    re40)  run re40_D16  $method $wide flow.Re=40 numerics.endTime=40 numerics.settledFrom=0.9 ;;
     re100) run re100_D16 $method $wide flow.Re=100 numerics.endTime=60 flow.perturbation=0.5 ;;
     order) for d in $resolutions; do
              run "order_D$d" $common flow.Re=20 numerics.resolution="$d" numerics.latticeVelocity=0.1 numerics.endTime=30

@@ -27,7 +27,8 @@
         <span>4</span>                  <!-- cylinder span, cells -->
         <lateral>velocity</lateral>     <!-- velocity (far field U) | periodic | pressure (density 1: the
                                              displaced fluid may leave sideways; pair it with
-                                             absorbingMemory; docs/ibm.md, session 10) -->
+                                             absorbingMemory; 10 D from the axis it lets out too much
+                                             and slows the approach flow: docs/ibm.md, session 10) -->
         <outlet>outflow</outlet>        <!-- outflow (zero gradient) | pressure (fixed density; use a sponge) -->
         <sponge>0</sponge>              <!-- viscosity sponge before the outlet, D -->
         <absorbing>0</absorbing>        <!-- absorbing layers on the inflow, lateral and outflow faces, D; use 2
