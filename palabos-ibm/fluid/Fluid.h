@@ -54,6 +54,8 @@ struct FluidHealth {
 
 // Initial state at a node: density and velocity, lattice units.
 using InitialState = std::function<void(plb::plint x, plb::plint y, plb::plint z, double& rho, Vec3& u)>;
+// A velocity per node, lattice units, for the nodes of the Velocity faces.
+using VelocityField = std::function<Vec3(plb::plint x, plb::plint y, plb::plint z)>;
 // Inside test in lattice coordinates (node centres).
 using InsideTest = std::function<bool(double x, double y, double z)>;
 
@@ -79,6 +81,9 @@ public:
 
     // One collide-and-stream step of the bulk and the boundaries.
     virtual void collideAndStream() = 0;
+    // The velocity each node of the Velocity faces imposes from now on (after initialize(); collective).
+    // initialize() sets DomainBoundaries::inflowVelocity on all of them.
+    virtual void imposeVelocity(const VelocityField& velocity) = 0;
 
     // Diagnostics (collective: call on every rank).
     virtual FluidFields computeFields(const FieldScales& scales = {}) = 0;

@@ -29,6 +29,7 @@ public:
     long countSolidNodes(const InsideTest& inside) const override;
     void initialize(const InitialState& state) override;
     void collideAndStream() override { lattice_.collideAndStream(); }
+    void imposeVelocity(const VelocityField& velocity) override;
 
     FluidFields computeFields(const FieldScales& scales = {}) override;
     double averageEnergy() override;
@@ -52,7 +53,8 @@ private:
     Lattice lattice_;
     std::unique_ptr<plb::OnLatticeBoundaryCondition3D<double, Descriptor>> boundaryCondition_;
     DomainBoundaries boundaries_;
-    std::vector<plb::Box3D> outflowBoxes_;  // the nodes with a zero-gradient outflow condition
+    std::vector<plb::Box3D> outflowBoxes_;   // the nodes with a zero-gradient outflow condition
+    std::vector<plb::Box3D> velocityBoxes_;  // the nodes with an imposed velocity
     // Raised when the populations are set anew (initialize, load): the absorbing layers' clones then take
     // their running means afresh from the populations.
     std::shared_ptr<long> populationsEpoch_ = std::make_shared<long>(0);

@@ -61,6 +61,31 @@ public:
     }
 };
 
+// blocks: lattice. Sets the velocity each node's boundary dynamics imposes from a function of its global
+// coordinates, on the bulk and the envelope alike, so that no communication is needed.
+template <template <typename U> class Descriptor>
+class ImposeVelocityFunctional final : public plb::BoxProcessingFunctional3D_L<double, Descriptor> {
+public:
+    explicit ImposeVelocityFunctional(VelocityField velocity) : velocity_(std::move(velocity)) {}
+    void process(plb::Box3D domain, plb::BlockLattice3D<double, Descriptor>& lattice) override {
+        const plb::Dot3D at = lattice.getLocation();
+        for (plb::plint x = domain.x0; x <= domain.x1; ++x)
+            for (plb::plint y = domain.y0; y <= domain.y1; ++y)
+                for (plb::plint z = domain.z0; z <= domain.z1; ++z) {
+                    const Vec3 u = velocity_(x + at.x, y + at.y, z + at.z);
+                    lattice.get(x, y, z).defineVelocity(plb::Array<double, 3>(u[0], u[1], u[2]));
+                }
+    }
+    ImposeVelocityFunctional* clone() const override { return new ImposeVelocityFunctional(*this); }
+    plb::BlockDomain::DomainT appliesTo() const override { return plb::BlockDomain::bulkAndEnvelope; }
+    void getTypeOfModification(std::vector<plb::modif::ModifT>& modified) const override {
+        modified[0] = plb::modif::nothing;
+    }
+
+private:
+    VelocityField velocity_;
+};
+
 inline plb::Box3D faceBox(const plb::Box3D& d, Face face) {
     switch (face) {
         case Face::XMin:
@@ -163,6 +188,7 @@ void PalabosFluid<Descriptor>::setBoundaries(const DomainBoundaries& boundaries)
     }
     boundaries_ = boundaries;
     outflowBoxes_.clear();
+    velocityBoxes_.clear();
     const plb::Box3D d = lattice_.getBoundingBox();
     // Sponge layers: the cells get their own dynamics objects first (the sponge sets omega per cell; the
     // bulk cells share the background dynamics), before the face conditions wrap them.
@@ -257,6 +283,7 @@ void PalabosFluid<Descriptor>::setBoundaries(const DomainBoundaries& boundaries)
                 case FaceCondition::Velocity:
                     boundaryCondition_->setVelocityConditionOnBlockBoundaries(lattice_, box);
                     plb::setBoundaryVelocity(lattice_, box, plb::Array<double, 3>(u[0], u[1], u[2]));
+                    velocityBoxes_.push_back(box);
                     break;
                 case FaceCondition::Outflow:
                     boundaryCondition_->setVelocityConditionOnBlockBoundaries(lattice_, box,
@@ -317,6 +344,13 @@ void PalabosFluid<Descriptor>::setBoundaries(const DomainBoundaries& boundaries)
                 *hi[axis] -= width;
         }
     }
+}
+
+template <template <typename U> class Descriptor>
+void PalabosFluid<Descriptor>::imposeVelocity(const VelocityField& velocity) {
+    for (const plb::Box3D& box : velocityBoxes_)
+        plb::applyProcessingFunctional(new detail::ImposeVelocityFunctional<Descriptor>(velocity), box,
+                                       lattice_);
 }
 
 template <template <typename U> class Descriptor>

@@ -38,6 +38,7 @@
 #include "palabos-ibm/core/CommandLine.h"
 #include "palabos-ibm/core/RunContext.h"
 #include "palabos-ibm/fluid/Fluid.h"
+#include "palabos-ibm/fluid/OseenFarField.h"
 #include "palabos-ibm/fluid/SceneFluid.h"
 #include "palabos-ibm/ibm/ImmersedBoundary.h"
 #include "palabos-ibm/ibm/SceneIbm.h"
@@ -100,6 +101,14 @@ SceneSchema flowPastObstacleSchema() {
             "velocity: the free stream U (confines like a wall at small widths); periodic; pressure: fixed "
             "density 1, so that the displaced fluid may leave sideways (pair it with "
             "domain.absorbingMemory)");
+    schema.choice("domain.farField", {"uniform", "oseen"})
+        .byDefault("uniform")
+        .describe(
+            "what the inflow and the velocity lateral faces impose: uniform: the free stream U; oseen: U "
+            "plus "
+            "the far field of the obstacle's drag, a source of flux F / (rho U) at its centre (running mean "
+            "of "
+            "the drag over 1 D/U), which takes away most of a small domain's confinement");
     schema.choice("domain.outlet", {"outflow", "pressure"})
         .byDefault("outflow")
         .describe("outflow: zero gradient; pressure: fixed density 1 (at Re 40, D 8 it needs a sponge)");
@@ -431,6 +440,8 @@ int run(int argc, char** argv) {
         throw scene.error("domain.absorbing", "reaches within 2 D of the obstacle",
                           "at most 2 D less than domain.upstream, domain.downstream and domain.width / 2");
     const double memory = scene.real("domain.absorbingMemory");
+    const bool oseen = scene.string("domain.farField") == "oseen";
+    constexpr double farFieldMemory = 1.0;  // D/U, the running mean of the drag the far field follows
     if (memory > 0.0 && absorbingCells == 0)
         throw scene.error("domain.absorbingMemory", "has no layers to act on (domain.absorbing is 0)",
                           "0, or a positive domain.absorbing");
@@ -530,6 +541,7 @@ int run(int argc, char** argv) {
     context.summary()["blockage"] = blockage;
     context.summary()["retraction"] = retraction;
     context.summary()["ibm"] = Json(ibmParameters.describe());
+    context.summary()["far_field"] = Json(scene.string("domain.farField"));
     context.summary()["solid_core_nodes"] = Json(core ? static_cast<long>(core->nodeCount()) : 0L);
 
     StagePipeline& pipeline = context.pipeline();
@@ -572,6 +584,31 @@ int run(int argc, char** argv) {
             samples["slip"].push_back(slip);
         },
         diagnosticsEvery);
+    // The Oseen far field: the faces follow the running mean of the drag, kept over the samples (so that
+    // a restart, which restores them, imposes what the unbroken run did).
+    if (oseen) {
+        OseenFarField farField;
+        farField.freeStream = {uLattice, 0.0, 0.0};
+        farField.centre = center;
+        farField.planar = cylinder;
+        // Per cell of span for the cylinder: Q = F / (rho U) with F = C_D (1/2 rho U^2 A).
+        const double fluxPerCd = dynamicLoad / uLattice / (cylinder ? static_cast<double>(nz) : 1.0);
+        const double weight =
+            std::min(1.0, static_cast<double>(diagnosticsEvery) * units.dt() / farFieldMemory);
+        auto impose = [&fluid, farField, fluxPerCd, weight](const std::vector<double>& cd) mutable {
+            double meanCd = 0.0;
+            for (double c : cd) meanCd += weight * (c - meanCd);
+            farField.flux = fluxPerCd * meanCd;
+            fluid->imposeVelocity([&farField](plb::plint x, plb::plint y, plb::plint z) {
+                return farField.velocity(static_cast<double>(x), static_cast<double>(y),
+                                         static_cast<double>(z));
+            });
+        };
+        if (!samples["cd"].empty()) impose(samples["cd"]);
+        pipeline.add(
+            "far-field", "Oseen source of the running drag on the velocity faces",
+            [&samples, impose](long) mutable { impose(samples["cd"]); }, diagnosticsEvery);
+    }
     context.enableCheckpoints(checkpointFromScene(scene),
                               [&](const std::string& dir) { checkpoint.save(dir, samples, series.get()); });
     if (dryRun) {

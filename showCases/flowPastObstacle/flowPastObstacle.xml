@@ -29,6 +29,9 @@
                                              displaced fluid may leave sideways; pair it with
                                              absorbingMemory; 10 D from the axis it lets out too much
                                              and slows the approach flow: docs/ibm.md, session 10) -->
+        <farField>uniform</farField>    <!-- what the inflow and velocity lateral faces impose: uniform (U) |
+                                             oseen (U plus the source flow of the running drag, the
+                                             body's own far field: docs/ibm.md, session 11) -->
         <outlet>outflow</outlet>        <!-- outflow (zero gradient) | pressure (fixed density; use a sponge) -->
         <sponge>0</sponge>              <!-- viscosity sponge before the outlet, D -->
         <absorbing>0</absorbing>        <!-- absorbing layers on the inflow, lateral and outflow faces, D; use 2

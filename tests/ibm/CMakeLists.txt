@@ -103,7 +103,12 @@ foreach(np 1 2)
   add_test(NAME restart_impeller_np${np}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/obstacleRestart.sh ${fpo} ${fpoScene} ${CMAKE_CURRENT_BINARY_DIR}/restartImpeller${np}
                    ${np} torque.csv 160 2 ${PIBM_MPIEXEC} ${PIBM_MPIEXEC_FLAGS} -- ${impellerSmall})
-  set_tests_properties(restart_cylinder_np${np} restart_impeller_np${np} PROPERTIES TIMEOUT 300 PROCESSORS ${np} LABELS "mpi")
+  # The Oseen far field follows the running mean of the drag, which a restart replays from the samples.
+  add_test(NAME restart_cylinderOseen_np${np}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/obstacleRestart.sh ${fpo} ${fpoScene} ${CMAKE_CURRENT_BINARY_DIR}/restartCylinderOseen${np}
+                   ${np} forces.csv 160 2 ${PIBM_MPIEXEC} ${PIBM_MPIEXEC_FLAGS} -- ${cylinderSmall} domain.farField=oseen)
+  set_tests_properties(restart_cylinder_np${np} restart_impeller_np${np} restart_cylinderOseen_np${np}
+                       PROPERTIES TIMEOUT 300 PROCESSORS ${np} LABELS "mpi")
 endforeach()
 
 # Bad STL input (issue 7): missing, empty, not an STL, and a surface too large for the domain. One clear
