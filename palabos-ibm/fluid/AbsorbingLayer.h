@@ -10,13 +10,16 @@
 // (Akervik et al. 2006, Phys. Fluids 18, 068102) confined to the layers. Waves and vortices faster than
 // M steps are damped as before, but a steady flow is left exactly as it is (f = fbar), stress included, so
 // the layers no longer hold the far field at the free stream (which confines the flow like a narrower
-// domain). Each block's clone keeps the mean of its own slab. It takes the mean afresh from the populations
-// whenever `epoch` differs from the value it last saw: the fluid raises it whenever it sets the populations
-// anew (initialize, load from a checkpoint).
+// domain). The means live in an AbsorbingMeans that the fluid owns and the clones share, one entry per
+// block's part of a slab, so that the fluid can save them with a checkpoint. A clone takes its means afresh
+// whenever the means' epoch differs from the one it last saw (the fluid raises it whenever it sets the
+// populations anew: initialize, load): from the means loaded with a checkpoint where there are any, else
+// from the populations.
 #pragma once
 
 #include <algorithm>
 #include <array>
+#include <map>
 #include <memory>
 #include <utility>
 #include <vector>
@@ -26,6 +29,24 @@
 namespace pibm {
 namespace detail {
 
+// A box in global coordinates, as a key: x0, x1, y0, y1, z0, z1.
+using BoxKey = std::array<plb::plint, 6>;
+inline BoxKey boxKey(const plb::Box3D& b) {
+    return {b.x0, b.x1, b.y0, b.y1, b.z0, b.z1};
+}
+
+// The layers' running means, shared by the processor's clones on this rank.
+struct AbsorbingMeans {
+    struct Part {
+        long epoch = -1;           // the epoch the mean was taken in
+        plb::Box3D slab;           // the slab it belongs to (global)
+        std::vector<double> mean;  // q per node, x slowest, over the part's box
+    };
+    long epoch = 0;                                // raised when the populations are set anew
+    std::map<BoxKey, Part> parts;                  // per block's part of a slab (its global box)
+    std::map<BoxKey, std::vector<double>> loaded;  // per slab: means from a checkpoint, for the next epoch
+};
+
 template <template <typename U> class Descriptor>
 class AbsorbingLayerFunctional final : public plb::BoxProcessingFunctional3D_L<double, Descriptor> {
 public:
@@ -33,12 +54,13 @@ public:
     // domain: the lattice's bounding box; widths per face (XMin, XMax, YMin, ...), in cells.
     AbsorbingLayerFunctional(const plb::Box3D& domain, const std::array<int, 6>& widths, double strength,
                              const std::array<double, 3>& farVelocity, double memorySteps,
-                             std::shared_ptr<const long> epoch)
+                             const plb::Box3D& slab, std::shared_ptr<AbsorbingMeans> means)
         : domain_(domain),
           widths_(widths),
           strength_(strength),
           rate_(memorySteps > 0.0 ? 1.0 / memorySteps : 0.0),
-          epoch_(std::move(epoch)) {
+          slab_(slab),
+          means_(std::move(means)) {
         const plb::Array<double, 3> j(farVelocity[0], farVelocity[1], farVelocity[2]);
         const double jSqr = j[0] * j[0] + j[1] * j[1] + j[2] * j[2];
         const double rhoBar = D::rhoBar(1.0);
@@ -69,24 +91,32 @@ public:
 
 private:
     void relaxTowardMean(const plb::Box3D& box, plb::BlockLattice3D<double, Descriptor>& lattice) {
-        const bool fresh = !(box.x0 == meanBox_.x0 && box.x1 == meanBox_.x1 && box.y0 == meanBox_.y0 &&
-                             box.y1 == meanBox_.y1 && box.z0 == meanBox_.z0 && box.z1 == meanBox_.z1) ||
-                           mean_.empty() || *epoch_ != seenEpoch_;
-        if (fresh) {
-            meanBox_ = box;
-            seenEpoch_ = *epoch_;
-            mean_.assign(static_cast<std::size_t>(box.nCells() * D::q), 0.0);
-        }
         const plb::Dot3D l = lattice.getLocation();
+        const plb::Box3D global = box.shift(l.x, l.y, l.z);
+        AbsorbingMeans::Part& part = means_->parts[boxKey(global)];
+        const bool fresh = part.epoch != means_->epoch;
+        const std::vector<double>* loaded = nullptr;
+        if (fresh) {
+            part.epoch = means_->epoch;
+            part.slab = slab_;
+            part.mean.assign(static_cast<std::size_t>(box.nCells() * D::q), 0.0);
+            const auto it = means_->loaded.find(boxKey(slab_));
+            if (it != means_->loaded.end()) loaded = &it->second;
+        }
         std::size_t i = 0;
         for (plb::plint x = box.x0; x <= box.x1; ++x)
             for (plb::plint y = box.y0; y <= box.y1; ++y)
                 for (plb::plint z = box.z0; z <= box.z1; ++z, i += D::q) {
                     plb::Cell<double, Descriptor>& cell = lattice.get(x, y, z);
-                    double* mean = &mean_[i];
-                    if (fresh) {
+                    double* mean = &part.mean[i];
+                    if (fresh && !loaded) {
                         for (plb::plint a = 0; a < D::q; ++a) mean[a] = cell[a];
                         continue;
+                    }
+                    if (fresh) {  // the saved mean of this node, then this step as in the unbroken run
+                        const std::size_t at = slabIndex(x + l.x, y + l.y, z + l.z);
+                        for (plb::plint a = 0; a < D::q; ++a)
+                            mean[a] = (*loaded)[at + static_cast<std::size_t>(a)];
                     }
                     const double sigma = strengthAt({x + l.x, y + l.y, z + l.z});
                     for (plb::plint a = 0; a < D::q; ++a) {
@@ -94,6 +124,12 @@ private:
                         cell[a] -= sigma * (cell[a] - mean[a]);
                     }
                 }
+    }
+
+    // The first of a global node's q values in its slab's dense array (x slowest).
+    std::size_t slabIndex(plb::plint x, plb::plint y, plb::plint z) const {
+        return static_cast<std::size_t>(
+            (((x - slab_.x0) * slab_.getNy() + (y - slab_.y0)) * slab_.getNz() + (z - slab_.z0)) * D::q);
     }
 
     double strengthAt(const std::array<plb::plint, 3>& p) const {
@@ -117,10 +153,8 @@ private:
     double strength_;
     double rate_;  // 1 / memory in steps; 0: relax toward the free stream's equilibrium
     std::array<double, D::q> equilibrium_{};
-    plb::Box3D meanBox_;
-    std::vector<double> mean_;  // running mean of the populations over meanBox_, D::q per node
-    std::shared_ptr<const long> epoch_;
-    long seenEpoch_ = -1;
+    plb::Box3D slab_;  // the slab this processor was integrated on (global)
+    std::shared_ptr<AbsorbingMeans> means_;
 };
 
 }  // namespace detail

@@ -4,11 +4,16 @@
 #pragma once
 
 #include <memory>
+#include <string>
+#include <vector>
 
 #include "palabos-ibm/fluid/Fluid.h"
 #include "palabos-ibm/fluid/Palabos.h"
 
 namespace pibm {
+namespace detail {
+struct AbsorbingMeans;
+}
 
 template <template <typename U> class Descriptor>
 class PalabosFluid final : public Fluid {
@@ -35,9 +40,11 @@ public:
     double averageEnergy() override;
     double averageDensity() override;
     FluidHealth health() override;
-    // The populations and external fields (saveBinaryBlock), and the velocity each zero-gradient outflow
+    // The populations and external fields (saveBinaryBlock), the velocity each zero-gradient outflow
     // node's boundary dynamics holds (set from its neighbour every step, kept in the dynamics object, not
-    // in the cell: without it a restart differs from the first step on), in <file>.outflow<i>.
+    // in the cell: without it a restart differs from the first step on), in <file>.outflow<i>, and the
+    // absorbing layers' running means, in <file>.absorbing (a checkpoint without it, or one saved before
+    // any step, lets the layers take their means afresh from the loaded populations).
     void save(const std::string& file) const override;
     void load(const std::string& file) override;
     std::vector<Vec3> velocities(const plb::Box3D& box) override;
@@ -48,6 +55,7 @@ public:
 
 private:
     plb::Dynamics<double, Descriptor>* makeBulkDynamics() const;  // Palabos takes ownership
+    void saveAbsorbingMeans(const std::string& file) const;       // collective; rank 0 writes
 
     FluidModel model_;
     Lattice lattice_;
@@ -55,9 +63,11 @@ private:
     DomainBoundaries boundaries_;
     std::vector<plb::Box3D> outflowBoxes_;   // the nodes with a zero-gradient outflow condition
     std::vector<plb::Box3D> velocityBoxes_;  // the nodes with an imposed velocity
-    // Raised when the populations are set anew (initialize, load): the absorbing layers' clones then take
-    // their running means afresh from the populations.
-    std::shared_ptr<long> populationsEpoch_ = std::make_shared<long>(0);
+    // The absorbing layers' running means (DomainBoundaries::absorbingMemory), shared with the layers'
+    // processors; their epoch is raised when the populations are set anew (initialize, load). Saved in
+    // <file>.absorbing, one section per slab.
+    std::shared_ptr<detail::AbsorbingMeans> absorbingMeans_;
+    std::vector<plb::Box3D> absorbingSlabs_;  // the layers' slabs, global
 };
 
 }  // namespace pibm

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <memory>
 #include <stdexcept>
@@ -14,6 +15,7 @@
 #include "palabos-ibm/fluid/AbsorbingLayer.h"
 #include "palabos-ibm/fluid/PalabosFluid.h"
 #include "palabos-ibm/fluid/SpecularReflection.h"
+#include "palabos-ibm/io/StateArchive.h"
 
 namespace pibm {
 namespace detail {
@@ -141,7 +143,8 @@ PalabosFluid<Descriptor>::PalabosFluid(const FluidModel& model, plb::plint nx, p
                plb::defaultMultiBlockPolicy3D().getBlockCommunicator(),
                plb::defaultMultiBlockPolicy3D().getCombinedStatistics(),
                plb::defaultMultiBlockPolicy3D().getMultiCellAccess<double, Descriptor>(), makeBulkDynamics()),
-      boundaryCondition_(plb::createLocalBoundaryCondition3D<double, Descriptor>()) {
+      boundaryCondition_(plb::createLocalBoundaryCondition3D<double, Descriptor>()),
+      absorbingMeans_(std::make_shared<detail::AbsorbingMeans>()) {
     lattice_.periodicity().toggleAll(true);
     if constexpr (Descriptor<double>::ExternalField::sizeOfForce > 0) {
         const auto& f = model_.bodyForce;
@@ -162,6 +165,49 @@ void PalabosFluid<Descriptor>::save(const std::string& file) const {
     for (std::size_t i = 0; i < outflowBoxes_.size(); ++i)
         plb::saveBinaryBlock(*plb::computeVelocity(lattice, outflowBoxes_[i]),
                              file + ".outflow" + std::to_string(i));
+    if (boundaries_.absorbingMemory > 0.0 && !absorbingSlabs_.empty())
+        saveAbsorbingMeans(file + ".absorbing");
+}
+
+template <template <typename U> class Descriptor>
+void PalabosFluid<Descriptor>::saveAbsorbingMeans(const std::string& file) const {
+    constexpr auto q = static_cast<std::size_t>(Descriptor<double>::q);
+    int rank = 0;
+    MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+    StateWriter out;
+    bool complete = true;
+    for (std::size_t s = 0; s < absorbingSlabs_.size(); ++s) {
+        const plb::Box3D& slab = absorbingSlabs_[s];
+        std::vector<double> dense(static_cast<std::size_t>(slab.nCells()) * q, 0.0);
+        long covered = 0;  // nodes with a mean of the current epoch (each in one block's part)
+        for (const auto& [key, part] : absorbingMeans_->parts) {
+            if (part.epoch != absorbingMeans_->epoch || detail::boxKey(part.slab) != detail::boxKey(slab))
+                continue;
+            std::size_t i = 0;
+            for (plb::plint x = key[0]; x <= key[1]; ++x)
+                for (plb::plint y = key[2]; y <= key[3]; ++y)
+                    for (plb::plint z = key[4]; z <= key[5]; ++z, i += q) {
+                        const auto at = static_cast<std::size_t>(
+                            ((x - slab.x0) * slab.getNy() + (y - slab.y0)) * slab.getNz() + (z - slab.z0));
+                        std::copy_n(&part.mean[i], q, &dense[at * q]);
+                        ++covered;
+                    }
+        }
+        MPI_Allreduce(MPI_IN_PLACE, &covered, 1, MPI_LONG, MPI_SUM, MPI_COMM_WORLD);
+        complete = complete && covered == static_cast<long>(slab.nCells());
+        MPI_Reduce(rank == 0 ? MPI_IN_PLACE : dense.data(), dense.data(), static_cast<int>(dense.size()),
+                   MPI_DOUBLE, MPI_SUM, 0, MPI_COMM_WORLD);
+        if (rank == 0) out.put("slab" + std::to_string(s), dense);
+    }
+    // Before the first step after initialize() or load() the layers have no means yet: none are saved, and
+    // the restarted run takes them from the populations at its first step, as this one would have.
+    if (rank == 0) {
+        if (complete)
+            out.save(file);
+        else
+            std::remove(file.c_str());
+    }
+    MPI_Barrier(MPI_COMM_WORLD);
 }
 
 template <template <typename U> class Descriptor>
@@ -178,7 +224,19 @@ void PalabosFluid<Descriptor>::load(const std::string& file) {
         plb::applyProcessingFunctional(new detail::DefineBoundaryVelocity<Descriptor>(), outflowBoxes_[i],
                                        lattice_, *velocity);
     }
-    ++*populationsEpoch_;
+    absorbingMeans_->loaded.clear();
+    const std::string means = file + ".absorbing";
+    if (boundaries_.absorbingMemory > 0.0 && !absorbingSlabs_.empty() && std::ifstream(means)) {
+        constexpr auto q = static_cast<std::size_t>(Descriptor<double>::q);
+        StateReader in(means);  // a checkpoint of other layers: std::runtime_error naming the slab
+        for (std::size_t s = 0; s < absorbingSlabs_.size(); ++s) {
+            std::vector<double> dense(static_cast<std::size_t>(absorbingSlabs_[s].nCells()) * q);
+            in.get("slab" + std::to_string(s), dense.data(), dense.size());
+            absorbingMeans_->loaded[detail::boxKey(absorbingSlabs_[s])] = std::move(dense);
+        }
+        in.finish();
+    }
+    ++absorbingMeans_->epoch;
 }
 
 template <template <typename U> class Descriptor>
@@ -189,6 +247,9 @@ void PalabosFluid<Descriptor>::setBoundaries(const DomainBoundaries& boundaries)
     boundaries_ = boundaries;
     outflowBoxes_.clear();
     velocityBoxes_.clear();
+    absorbingSlabs_.clear();
+    absorbingMeans_->parts.clear();
+    absorbingMeans_->loaded.clear();
     const plb::Box3D d = lattice_.getBoundingBox();
     // Sponge layers: the cells get their own dynamics objects first (the sponge sets omega per cell; the
     // bulk cells share the background dynamics), before the face conditions wrap them.
@@ -332,8 +393,9 @@ void PalabosFluid<Descriptor>::setBoundaries(const DomainBoundaries& boundaries)
             plb::integrateProcessingFunctional(
                 new detail::AbsorbingLayerFunctional<Descriptor>(
                     d, boundaries.absorbing, boundaries.absorbingStrength, boundaries.inflowVelocity,
-                    boundaries.absorbingMemory, populationsEpoch_),
+                    boundaries.absorbingMemory, slab, absorbingMeans_),
                 slab, lattice_);
+            absorbingSlabs_.push_back(slab);
         }
         for (int side = 0; side < 2; ++side) {
             const int width = boundaries.absorbing[static_cast<std::size_t>(2 * axis + side)];
@@ -382,7 +444,8 @@ void PalabosFluid<Descriptor>::initialize(const InitialState& state) {
                                      plb::Array<double, 3>(u[0], u[1], u[2]));
         }
     }
-    ++*populationsEpoch_;
+    absorbingMeans_->loaded.clear();
+    ++absorbingMeans_->epoch;
     lattice_.initialize();
 }
 

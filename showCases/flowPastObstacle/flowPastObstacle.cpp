@@ -528,10 +528,6 @@ int run(int argc, char** argv) {
     if (!restart.empty() && !dryRun) {
         firstStep = checkpoint.restore(
             restart, [&](long) { return markers; }, samples);
-        if (boundaries.absorbingMemory > 0.0)
-            context.log().warn(
-                "the absorbing layers' running mean is not in the checkpoint: it starts again from the "
-                "restored populations, so this run is close to, not identical with, an unbroken one");
     }
     const double area = cylinder ? n * static_cast<double>(nz) : frontal * n * n;
     const double dynamicLoad = 0.5 * uLattice * uLattice * area;

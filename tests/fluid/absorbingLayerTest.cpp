@@ -21,7 +21,13 @@
 //  - A checkpoint of that steady flow, loaded into a fluid that was initialized at rest, goes on exactly
 //    (1e-6 of u_max after 50 steps): loading takes the layers' means afresh from the loaded populations.
 //    Means kept from the rest state would pull the flow near the walls toward rest by up to 10 % per step.
+//  - The means are part of the checkpoint (<file>.absorbing): the sound pulse run 250 steps, saved, loaded
+//    into a fluid at rest and run 250 more equals the unbroken 500-step run bit for bit (the pulse is in the
+//    layers then), also on 2 ranks. Without the saved means (the file removed) the layers take them afresh
+//    from the loaded populations, which hold the pulse, and the velocity differs by more than 1 % of the
+//    pulse's: the check would see a checkpoint that lost them.
 #include <gtest/gtest.h>
+#include <mpi.h>
 
 #include <algorithm>
 #include <cmath>
@@ -135,6 +141,47 @@ TEST(AbsorbingLayer, RunningMeanStartsAgainFromALoadedCheckpoint) {
     restarted->load(file);
     for (int step = 0; step < 50; ++step) restarted->collideAndStream();
     EXPECT_LT(channel.error(*restarted), 1e-6);
+}
+
+// The largest difference of u_x along the line y = z = 1 between two fluids, relative to the pulse's c_s A
+// / 2.
+double lineDifference(Fluid& a, Fluid& b) {
+    const plb::Box3D line(0, nx - 1, 1, 1, 1, 1);
+    const std::vector<Vec3> ua = a.velocities(line), ub = b.velocities(line);
+    double d = 0.0;
+    for (std::size_t i = 0; i < ua.size(); ++i) d = std::max(d, std::abs(ua[i][0] - ub[i][0]));
+    return d / (0.5 * cs * amplitude);
+}
+
+TEST(AbsorbingLayer, RunningMeanIsPartOfTheCheckpoint) {
+    const std::string file = test::freshTestDirectory("absorbingMeans") + "/fluid.dat";
+    auto whole = pulseBox(32, 2000.0);
+    for (int step = 0; step < 500; ++step) whole->collideAndStream();
+    {
+        auto first = pulseBox(32, 2000.0);
+        for (int step = 0; step < 250; ++step) first->collideAndStream();
+        first->save(file);
+    }
+    auto atRest = [] {
+        auto fluid = pulseBox(32, 2000.0);
+        fluid->initialize(1.0, {0.0, 0.0, 0.0});
+        return fluid;
+    };
+    auto restarted = atRest();
+    restarted->load(file);
+    for (int step = 0; step < 250; ++step) restarted->collideAndStream();
+    EXPECT_EQ(lineDifference(*whole, *restarted), 0.0);
+
+    MPI_Barrier(MPI_COMM_WORLD);
+    if (plb::global::mpi().isMainProcessor()) std::remove((file + ".absorbing").c_str());
+    MPI_Barrier(MPI_COMM_WORLD);
+    auto withoutMeans = atRest();
+    withoutMeans->load(file);
+    for (int step = 0; step < 250; ++step) withoutMeans->collideAndStream();
+    const double lost = lineDifference(*whole, *withoutMeans);
+    if (plb::global::mpi().isMainProcessor())
+        std::printf("restart without the saved means: %.3g of the pulse's velocity off\n", lost);
+    EXPECT_GT(lost, 0.01);
 }
 
 TEST(AbsorbingLayer, FreeStreamTargetConfinesASteadyFlow) {

@@ -107,7 +107,12 @@ foreach(np 1 2)
   add_test(NAME restart_cylinderOseen_np${np}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/obstacleRestart.sh ${fpo} ${fpoScene} ${CMAKE_CURRENT_BINARY_DIR}/restartCylinderOseen${np}
                    ${np} forces.csv 160 2 ${PIBM_MPIEXEC} ${PIBM_MPIEXEC_FLAGS} -- ${cylinderSmall} domain.farField=oseen)
+  # The absorbing layers' running means are part of the checkpoint.
+  add_test(NAME restart_cylinderAbsorbingMemory_np${np}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/obstacleRestart.sh ${fpo} ${fpoScene} ${CMAKE_CURRENT_BINARY_DIR}/restartCylinderMemory${np}
+                   ${np} forces.csv 160 2 ${PIBM_MPIEXEC} ${PIBM_MPIEXEC_FLAGS} -- ${cylinderSmall} domain.absorbing=1 domain.absorbingMemory=0.5)
   set_tests_properties(restart_cylinder_np${np} restart_impeller_np${np} restart_cylinderOseen_np${np}
+                       restart_cylinderAbsorbingMemory_np${np}
                        PROPERTIES TIMEOUT 300 PROCESSORS ${np} LABELS "mpi")
 endforeach()
 
