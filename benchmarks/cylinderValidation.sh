@@ -15,6 +15,9 @@
 # mean over the last 10 % (C_D still falls by 0.4 % per 5 D/U at t = 20-25). 2 293 760 cells; about 45 min
 # (Re 20), 60 min (Re 40) and 90 min (Re 100) on 2 unloaded ranks, estimated from the 4.1 million cell
 # updates per second measured there (Re 100 in this domain has not been run yet).
+# The re20oseen / re40oseen sets (not in the default SETS) run the same in the wide domain with the body's own
+# far field on the faces (domain.farField=oseen, layers toward a 5 D/U mean) for 55 D/U: session 11 measured
+# it at D = 8 to lower C_D by a further 2.4 % there (docs/ibm.md); about 85 and 85 min on 2 ranks.
 # The order set keeps session 5's plain markers in the default domain (8 / 16 / 20 D).
 # Far-field velocity faces, span 4 cells (periodic).
 # Prints one line per run and writes <out-dir>/results.txt.
@@ -47,11 +50,14 @@ PY
 common="domain.upstream=8 domain.downstream=16 domain.width=20"
 method="numerics.resolution=16 numerics.latticeVelocity=0.1 obstacle.solidCore=true obstacle.retraction=0.6 domain.absorbing=2"
 wide="domain.upstream=32 domain.downstream=24 domain.width=40"
+oseen="domain.farField=oseen domain.absorbingMemory=5"
 for set in $sets; do
   case $set in
     re20)  run re20_D16  $method $wide flow.Re=20 numerics.endTime=30 numerics.settledFrom=0.9 ;;
     re40)  run re40_D16  $method $wide flow.Re=40 numerics.endTime=40 numerics.settledFrom=0.9 ;;
     re100) run re100_D16 $method $wide flow.Re=100 numerics.endTime=60 flow.perturbation=0.5 ;;
+    re20oseen) run re20oseen_D16 $method $wide $oseen flow.Re=20 numerics.endTime=55 numerics.settledFrom=0.9 ;;
+    re40oseen) run re40oseen_D16 $method $wide $oseen flow.Re=40 numerics.endTime=55 numerics.settledFrom=0.9 ;;
     order) for d in $resolutions; do
              run "order_D$d" $common flow.Re=20 numerics.resolution="$d" numerics.latticeVelocity=0.1 numerics.endTime=30
            done

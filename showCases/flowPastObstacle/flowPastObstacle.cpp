@@ -104,11 +104,10 @@ SceneSchema flowPastObstacleSchema() {
     schema.choice("domain.farField", {"uniform", "oseen"})
         .byDefault("uniform")
         .describe(
-            "what the inflow and the velocity lateral faces impose: uniform: the free stream U; oseen: U "
-            "plus "
-            "the far field of the obstacle's drag, a source of flux F / (rho U) at its centre (running mean "
-            "of "
-            "the drag over 1 D/U), which takes away most of a small domain's confinement");
+            "what the inflow and the velocity lateral faces impose: uniform: the free stream U; "
+            "oseen: U plus the far field of the obstacle's drag, a source of flux F / (rho U) at its "
+            "centre (running mean of the drag over 1 D/U), which removes most of a small domain's "
+            "confinement");
     schema.choice("domain.outlet", {"outflow", "pressure"})
         .byDefault("outflow")
         .describe("outflow: zero gradient; pressure: fixed density 1 (at Re 40, D 8 it needs a sponge)");
