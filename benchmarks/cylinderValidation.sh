@@ -18,6 +18,8 @@
 # The re20oseen / re40oseen sets (not in the default SETS) run the same in the wide domain with the body's own
 # far field on the faces (domain.farField=oseen, layers toward a 5 D/U mean) for 55 D/U: session 11 measured
 # it at D = 8 to lower C_D by a further 2.4 % there (docs/ibm.md); about 85 and 85 min on 2 ranks.
+# The re100oseen set is session 11's Re = 100 run: Oseen faces in 16 / 24 / 20 D (819 200 cells), 60 D/U,
+# St 0.162 and C_D 1.392 (docs/ibm.md); 76 min on one rank beside two other runs.
 # The order set keeps session 5's plain markers in the default domain (8 / 16 / 20 D).
 # Far-field velocity faces, span 4 cells (periodic).
 # Prints one line per run and writes <out-dir>/results.txt.
@@ -57,6 +59,7 @@ for set in $sets; do
     re40)  run re40_D16  $method $wide flow.Re=40 numerics.endTime=40 numerics.settledFrom=0.9 ;;
     re100) run re100_D16 $method $wide flow.Re=100 numerics.endTime=60 flow.perturbation=0.5 ;;
     re20oseen) run re20oseen_D16 $method $wide $oseen flow.Re=20 numerics.endTime=55 numerics.settledFrom=0.9 ;;
+    re100oseen) run re100oseen_D16 $method $oseen domain.upstream=16 domain.downstream=24 domain.width=20 flow.Re=100 numerics.endTime=60 flow.perturbation=0.5 ;;
     re40oseen) run re40oseen_D16 $method $wide $oseen flow.Re=40 numerics.endTime=55 numerics.settledFrom=0.9 ;;
     order) for d in $resolutions; do
              run "order_D$d" $common flow.Re=20 numerics.resolution="$d" numerics.latticeVelocity=0.1 numerics.endTime=30
