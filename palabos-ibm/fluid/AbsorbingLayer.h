@@ -35,6 +35,13 @@ inline BoxKey boxKey(const plb::Box3D& b) {
     return {b.x0, b.x1, b.y0, b.y1, b.z0, b.z1};
 }
 
+// A global node's position in a slab's dense array of nodes (x slowest): the layout of the means, in memory
+// and in a checkpoint.
+inline std::size_t nodeInSlab(const plb::Box3D& slab, plb::plint x, plb::plint y, plb::plint z) {
+    return static_cast<std::size_t>(((x - slab.x0) * slab.getNy() + (y - slab.y0)) * slab.getNz() +
+                                    (z - slab.z0));
+}
+
 // The layers' running means, shared by the processor's clones on this rank.
 struct AbsorbingMeans {
     struct Part {
@@ -114,7 +121,7 @@ private:
                         continue;
                     }
                     if (fresh) {  // the saved mean of this node, then this step as in the unbroken run
-                        const std::size_t at = slabIndex(x + l.x, y + l.y, z + l.z);
+                        const std::size_t at = nodeInSlab(slab_, x + l.x, y + l.y, z + l.z) * D::q;
                         for (plb::plint a = 0; a < D::q; ++a)
                             mean[a] = (*loaded)[at + static_cast<std::size_t>(a)];
                     }
@@ -124,12 +131,6 @@ private:
                         cell[a] -= sigma * (cell[a] - mean[a]);
                     }
                 }
-    }
-
-    // The first of a global node's q values in its slab's dense array (x slowest).
-    std::size_t slabIndex(plb::plint x, plb::plint y, plb::plint z) const {
-        return static_cast<std::size_t>(
-            (((x - slab_.x0) * slab_.getNy() + (y - slab_.y0)) * slab_.getNz() + (z - slab_.z0)) * D::q);
     }
 
     double strengthAt(const std::array<plb::plint, 3>& p) const {

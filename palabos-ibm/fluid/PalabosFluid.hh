@@ -187,9 +187,7 @@ void PalabosFluid<Descriptor>::saveAbsorbingMeans(const std::string& file) const
             for (plb::plint x = key[0]; x <= key[1]; ++x)
                 for (plb::plint y = key[2]; y <= key[3]; ++y)
                     for (plb::plint z = key[4]; z <= key[5]; ++z, i += q) {
-                        const auto at = static_cast<std::size_t>(
-                            ((x - slab.x0) * slab.getNy() + (y - slab.y0)) * slab.getNz() + (z - slab.z0));
-                        std::copy_n(&part.mean[i], q, &dense[at * q]);
+                        std::copy_n(&part.mean[i], q, &dense[detail::nodeInSlab(slab, x, y, z) * q]);
                         ++covered;
                     }
         }

@@ -579,10 +579,11 @@ int run(int argc, char** argv) {
             samples["slip"].push_back(slip);
         },
         diagnosticsEvery);
-    // The Oseen far field: the faces follow the running mean of the drag, kept over the samples (so that
-    // a restart, which restores them, imposes what the unbroken run did).
+    // The Oseen far field: the faces follow the running mean of the drag over the samples. A restart,
+    // which restores the samples, replays the mean once, so it imposes what the unbroken run did.
+    OseenFarField farField;
+    double meanCd = 0.0;
     if (oseen) {
-        OseenFarField farField;
         farField.freeStream = {uLattice, 0.0, 0.0};
         farField.centre = center;
         farField.planar = cylinder;
@@ -590,19 +591,23 @@ int run(int argc, char** argv) {
         const double fluxPerCd = dynamicLoad / uLattice / (cylinder ? static_cast<double>(nz) : 1.0);
         const double weight =
             std::min(1.0, static_cast<double>(diagnosticsEvery) * units.dt() / farFieldMemory);
-        auto impose = [&fluid, farField, fluxPerCd, weight](const std::vector<double>& cd) mutable {
-            double meanCd = 0.0;
-            for (double c : cd) meanCd += weight * (c - meanCd);
+        auto impose = [&fluid, &farField, &meanCd, fluxPerCd] {
             farField.flux = fluxPerCd * meanCd;
             fluid->imposeVelocity([&farField](plb::plint x, plb::plint y, plb::plint z) {
                 return farField.velocity(static_cast<double>(x), static_cast<double>(y),
                                          static_cast<double>(z));
             });
         };
-        if (!samples["cd"].empty()) impose(samples["cd"]);
+        for (double c : samples["cd"]) meanCd += weight * (c - meanCd);
+        if (!samples["cd"].empty()) impose();
         pipeline.add(
             "far-field", "Oseen source of the running drag on the velocity faces",
-            [&samples, impose](long) mutable { impose(samples["cd"]); }, diagnosticsEvery);
+            [&samples, &meanCd, weight, impose](long) {
+                if (samples["cd"].empty()) return;  // runs after the diagnostics, at the same steps
+                meanCd += weight * (samples["cd"].back() - meanCd);
+                impose();
+            },
+            diagnosticsEvery);
     }
     context.enableCheckpoints(checkpointFromScene(scene),
                               [&](const std::string& dir) { checkpoint.save(dir, samples, series.get()); });
