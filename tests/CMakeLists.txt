@@ -1,7 +1,5 @@
 # Test suite: GoogleTest executables registered with CTest. MPI tests run under mpirun.
 find_package(GTest REQUIRED)
-# Checks of known, open defects (they fail today; each names its issue): off in CI, on to reproduce.
-option(PIBM_KNOWN_FAILURES "Also register the checks of known, open defects" OFF)
 
 set(PIBM_MPIEXEC ${MPIEXEC_EXECUTABLE})
 set(PIBM_MPIEXEC_FLAGS ${MPIEXEC_PREFLAGS})

@@ -19,34 +19,30 @@ set_tests_properties(stages_flowPastObstacleSolidCore PROPERTIES TIMEOUT 60 PASS
 # 5 D upstream, outflow 10 D downstream, far-field velocity faces 20 D apart (blockage 5 %), 2 ranks.
 # Reference (unconfined, reference.md sec. 4, confidence H; Tritton 1959, Dennis & Chang 1970): Re = 20
 # C_D 2.00-2.09, L_w 0.91-0.94 D; Re = 40 C_D 1.50-1.58, L_w 2.10-2.35 D; Re = 100 St 0.164-0.166.
-# Coarse bands, stated: C_D may lie up to 30 % above the reference (the diffuse interface makes the body
-# about 0.2-0.3 dx larger, i.e. 3-4 % of D at D = 8; the inflow only 5 D upstream and the far-field faces
-# confine the flow; Mach 0.17), and the wake length within +-0.45 D (about +-3.5 dx) of the reference;
-# St within 10 %. These catch broken physics, not accuracy (docs/ibm.md has the resolved values).
+# Coarse bands, stated before the runs: C_D may lie up to 30 % above the reference (the diffuse interface
+# makes the body about 0.2-0.3 dx larger, i.e. 3-4 % of D at D = 8; the inflow only 5 D upstream and the
+# far-field faces confine the flow; Mach 0.17), and the wake length within +-0.45 D (about +-3.5 dx) of the
+# reference; St within 10 %. These catch broken physics, not accuracy (docs/ibm.md has the resolved values).
 set(fpoCi numerics.resolution=8 numerics.latticeVelocity=0.1 domain.upstream=5 domain.downstream=10 domain.width=20)
-# Measured (2 ranks, shared machine, 0.7 MLUPS: ~3 min each there; ~15-30 s at the machine's unloaded
-# rate): Re = 20 C_D 2.64, L_w 1.48 D; Re = 40 C_D 1.96, L_w 3.46 D. C_D passes its band; the wake length
-# does NOT (about 1.5 x the reference at both Re). That is an open defect of issue 3 (docs/ibm.md), not a
-# passing test: the wake-length checks (WAKE below) are registered only with -DPIBM_KNOWN_FAILURES=ON, so
-# that CI stays green on what works while the failure stays visible and reproducible.
+# The steady checks run the session-8 wall (docs/ibm.md): a solid core inside the markers and the ring
+# retracted by 0.6 dx. With plain markers the coarse wake was 1.5 x the reference (L_w 1.48 D at Re 20,
+# 3.46 D at Re 40; the fluid inside the ring leaks through it) and failed its band.
+# Measured with the core (session 12, 1 rank, shared machine: 70 s and 112 s): Re = 20 C_D 2.412,
+# L_w 0.989 D; Re = 40 C_D 1.790, L_w 2.590 D; slip 3e-6 and 6e-6.
+set(fpoCiWall obstacle.solidCore=true obstacle.retraction=0.6)
 function(pibm_cylinder_test name)
-  cmake_parse_arguments(arg "" "" "KEYS;CHECKS;WAKE" ${ARGN})
+  cmake_parse_arguments(arg "" "" "KEYS;CHECKS" ${ARGN})
   set(dir ${CMAKE_CURRENT_BINARY_DIR}/${name})
   list(JOIN arg_KEYS " " keys)
   list(JOIN arg_CHECKS " " checks)
   add_test(NAME ${name}
            COMMAND bash -c "rm -rf '${dir}' && ${PIBM_MPIEXEC} ${PIBM_MPIEXEC_FLAGS_STRING} -n 2 '${fpo}' '${fpoScene}' ${keys} output.dir='${dir}' && bash '${PROJECT_SOURCE_DIR}/tests/tools/checkSummary.sh' '${dir}/summary.json' ${checks}")
-  set_tests_properties(${name} PROPERTIES PROCESSORS 2 TIMEOUT 600 LABELS "validation;np2" FIXTURES_SETUP ${name})
-  if(arg_WAKE AND PIBM_KNOWN_FAILURES)
-    add_test(NAME ${name}_wakeLength
-             COMMAND bash ${PROJECT_SOURCE_DIR}/tests/tools/checkSummary.sh ${dir}/summary.json wake_length ${arg_WAKE})
-    set_tests_properties(${name}_wakeLength PROPERTIES LABELS "validation" FIXTURES_REQUIRED ${name})
-  endif()
+  set_tests_properties(${name} PROPERTIES PROCESSORS 2 TIMEOUT 600 LABELS "validation;np2")
 endfunction()
-pibm_cylinder_test(validation_cylinderRe20 KEYS ${fpoCi} flow.Re=20 numerics.endTime=20
-  CHECKS drag_coefficient 2.0 2.72 lift_coefficient -0.01 0.01 slip_residual 0 0.01 WAKE 0.46 1.39)
-pibm_cylinder_test(validation_cylinderRe40 KEYS ${fpoCi} flow.Re=40 numerics.endTime=30
-  CHECKS drag_coefficient 1.5 2.05 lift_coefficient -0.01 0.01 slip_residual 0 0.01 WAKE 1.65 2.8)
+pibm_cylinder_test(validation_cylinderRe20 KEYS ${fpoCi} ${fpoCiWall} flow.Re=20 numerics.endTime=20
+  CHECKS drag_coefficient 2.0 2.72 wake_length 0.46 1.39 lift_coefficient -0.01 0.01 slip_residual 0 0.01)
+pibm_cylinder_test(validation_cylinderRe40 KEYS ${fpoCi} ${fpoCiWall} flow.Re=40 numerics.endTime=30
+  CHECKS drag_coefficient 1.5 2.05 wake_length 1.65 2.8 lift_coefficient -0.01 0.01 slip_residual 0 0.01)
 # Re = 100 shedding, with 2 D absorbing layers on the inflow, lateral and outflow faces (domain.absorbing).
 # Without them this run locked onto St 0.288: the shedding's lift radiates pressure waves, which the faces
 # reflect into standing waves across the domain; the lowest lateral mode of a 20 D periodic box is at
