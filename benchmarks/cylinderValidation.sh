@@ -12,14 +12,14 @@
 # the markers retracted by the solid-core body's measured offset (0.60 dx at R1 = 8, ibmCurvedWallOffsetTests),
 # absorbing layers of 2 D, in the wide domain (32 D up / 24 D down / 40 D wide, blockage 2.5 %): session 9
 # measured the 16 / 24 / 20 D domain to raise C_D by 4 % at Re = 20 (docs/ibm.md). Steady cases report the
-# mean over the last 10 % (C_D still falls by 0.4 % per 5 D/U at t = 20-25). 2 293 760 cells; about 45 min
-# (Re 20), 60 min (Re 40) and 90 min (Re 100) on 2 unloaded ranks, estimated from the 4.1 million cell
-# updates per second measured there (Re 100 in this domain has not been run yet).
+# mean over the last 10 % (C_D still falls by 0.4 % per 5 D/U at t = 20-25). 2 293 760 cells; about 50-55
+# min (Re 20), 65-75 min (Re 40) and 95-110 min (Re 100) on 2 ranks, at the 0.6-0.7 s per step measured
+# there with start-up and checkpoints (Re 100 in this domain has not been run yet).
 # The re20oseen / re40oseen sets (not in the default SETS) run the same in the wide domain with the body's own
 # far field on the faces (domain.farField=oseen, layers toward a 5 D/U mean) for 55 D/U: session 11 measured
 # it at D = 8 to lower C_D by a further 2.4 % there (docs/ibm.md). re20oseen at D = 16 (session 12):
-# C_D 2.061, L_w 0.931 D, both inside the bands; re40oseen to t = 32: C_D 1.576 (inside), L_w 2.372 D (0.9 %
-# above its band). Each takes about 100 min on 2 ranks (0.6-0.7 s per step).
+# C_D 2.061, L_w 0.931 D, both inside the bands. re40oseen, from a run stopped at t = 32 (the set runs to
+# 55 D/U): C_D 1.576 (inside), L_w 2.372 D (0.9 % above its band). Each takes about 90-100 min on 2 ranks.
 # The re100oseen set is session 11's Re = 100 run: Oseen faces in 16 / 24 / 20 D (819 200 cells), 60 D/U,
 # St 0.162 and C_D 1.392 (docs/ibm.md); 76 min on one rank beside two other runs.
 # The order set keeps session 5's plain markers in the default domain (8 / 16 / 20 D).
