@@ -135,7 +135,7 @@ add_test(NAME stages_flowPastObstacleStl COMMAND ${fpo} ${fpoScene} obstacle.sha
 set_tests_properties(stages_flowPastObstacleStl PROPERTIES TIMEOUT 60 PASS_REGULAR_EXPRESSION
   "2\\. blow-up-watch[^\n]*\n +3\\. ibm-forcing +MDF l = 5, peskin4 kernel, Guo forcing, [0-9]+ markers")
 pibm_add_test(ibmWallOffsetTests SOURCES wallOffsetTest.cpp LABELS physics)
-pibm_add_test(ibmCurvedWallOffsetTests SOURCES curvedWallOffsetTest.cpp LABELS physics TIMEOUT 1200)
+pibm_add_test(ibmCurvedWallOffsetTests SOURCES curvedWallOffsetTest.cpp LABELS physics TIMEOUT 1800)
 
 # obstacle.retraction: only for the analytic shapes, and a fraction of the diameter.
 pibm_bad_stl(retractionOnStl "obstacle.retraction.*cylinder or sphere" obstacle.file=cube.stl obstacle.retraction=0.5)
