@@ -185,8 +185,8 @@ namespace {
 // (R1 = D / 2, tau), with tau = 0.5 + 3 u D / Re at u = 0.1 and Re 40: 0.56, 0.59 and 0.62 at D = 8, 12, 16.
 // The ring's offset without retraction is 0.64 dx at all three (docs/ibm.md, session 13); the retracted wall
 // is measured within 0.035 dx of the surface. Bound 0.05 dx: at Re 40 the wake moves by about 11 delta / D
-// for a wall offset delta (a larger body at a larger Re), 0.035 D at D = 16, a seventh of the reference
-// band's width (0.25 D).
+// for a wall offset delta (a larger body at a larger Re): 0.034 D at D = 16, a seventh of the reference
+// band's width (0.25 D), and 0.07 D at D = 8.
 class CurvedWallOffsetSolidCoreAtRe40 : public ::testing::TestWithParam<std::array<double, 2>> {};
 
 TEST_P(CurvedWallOffsetSolidCoreAtRe40, TheBenchmarksRetractionPutsTheWallOnTheSurface) {
@@ -197,7 +197,8 @@ TEST_P(CurvedWallOffsetSolidCoreAtRe40, TheBenchmarksRetractionPutsTheWallOnTheS
             "[ ring + core ] R1 %.0f, tau %.2f, retracted by %.2f: inner offset %.3f dx (fit residual "
             "%.1e)\n",
             r1, tau, retraction, retracted.innerOffset, retracted.residual);
-    // The lattice's curved flow fits less well on the smallest ring: 0.10 of the wall speed at R1 = 4.
+    // Sized for the smallest ring, whose curved flow fits the lattice least well: 0.10 of the wall speed at
+    // R1 = 4 (0.043 and 0.038 at R1 = 6 and 8).
     EXPECT_LT(retracted.residual, 0.12);
     EXPECT_NEAR(retracted.innerOffset, 0.0, 0.05);
 }
