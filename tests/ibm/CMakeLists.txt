@@ -138,12 +138,17 @@ set_tests_properties(stages_flowPastObstacleStl PROPERTIES TIMEOUT 60 PASS_REGUL
 pibm_add_test(ibmWallOffsetTests SOURCES wallOffsetTest.cpp LABELS physics)
 pibm_add_test(ibmCurvedWallOffsetTests SOURCES curvedWallOffsetTest.cpp LABELS physics TIMEOUT 1200)
 # Its Re 40 rings run as a second entry (GoogleTest reads GTEST_FILTER), so that ctest can run the two halves
-# side by side (about 7 and 4 CPU minutes).
-set_tests_properties(ibmCurvedWallOffsetTests PROPERTIES ENVIRONMENT "GTEST_FILTER=-*AtRe40*")
-add_test(NAME ibmCurvedWallOffsetAtRe40Tests COMMAND $<TARGET_FILE:ibmCurvedWallOffsetTests>
+# side by side (352 s and 312 s in the clean-clone suite of session 13). Each half must report its 4 tests
+# passed, so that a renamed suite, which the filter would miss, fails instead of passing empty.
+set_tests_properties(ibmCurvedWallOffsetTests PROPERTIES ENVIRONMENT "GTEST_FILTER=-*AtRe40*"
+                     PASS_REGULAR_EXPRESSION "PASSED[^\n]*4 tests")
+add_test(NAME ibmCurvedWallOffsetAtRe40Tests
+         COMMAND ${PIBM_MPIEXEC} ${PIBM_MPIEXEC_FLAGS} ${MPIEXEC_NUMPROC_FLAG} 1
+                 $<TARGET_FILE:ibmCurvedWallOffsetTests>
          WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(ibmCurvedWallOffsetAtRe40Tests PROPERTIES ENVIRONMENT "GTEST_FILTER=*AtRe40*"
-                     TIMEOUT 1200 PROCESSORS 1 LABELS "physics;np1")
+                     PASS_REGULAR_EXPRESSION "PASSED[^\n]*4 tests" TIMEOUT 1200 PROCESSORS 1
+                     LABELS "physics;np1")
 
 # obstacle.retraction: only for the analytic shapes, and a fraction of the diameter.
 pibm_bad_stl(retractionOnStl "obstacle.retraction.*cylinder or sphere" obstacle.file=cube.stl obstacle.retraction=0.5)

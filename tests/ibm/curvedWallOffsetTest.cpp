@@ -183,15 +183,15 @@ namespace {
 
 // The retractions the resolved Re 40 runs use, at the tau each runs at. Parameters (R1 = D / 2, tau,
 // retraction), with tau = 0.5 + 3 u D / Re at Re 40: at u = 0.1, 0.56, 0.59 and 0.62 at D = 8, 12 and 16 with
-// the benchmarks' 0.6 dx; at u = 0.05 and D = 16, 0.56 with 0.663 dx, the zero interpolated between 0.655
-// (+0.011 dx) and 0.67 (-0.012 dx). The ring's offset without retraction is 0.64 dx at u = 0.1 and 0.68 dx
+// the benchmarks' 0.6 dx; at u = 0.05 and D = 16, 0.56 with 0.663 dx (between 0.655, +0.011 dx, and 0.67,
+// -0.012 dx; measured +0.005 dx). The ring's offset without retraction is 0.64 dx at u = 0.1 and 0.68 dx
 // at R1 = 8, tau 0.56 (docs/ibm.md, session 13); the retracted walls are measured within 0.035 dx of the
 // surface. Bound 0.05 dx: at Re 40 the wake moves by about 11 delta / D for a wall offset delta (a larger
 // body at a larger Re). That is 0.034 D at D = 16, a seventh of the reference band's width (0.25 D), and
 // 0.07 D at D = 8.
 class CurvedWallOffsetSolidCoreAtRe40 : public ::testing::TestWithParam<std::array<double, 3>> {};
 
-TEST_P(CurvedWallOffsetSolidCoreAtRe40, TheBenchmarksRetractionPutsTheWallOnTheSurface) {
+TEST_P(CurvedWallOffsetSolidCoreAtRe40, TheRunsRetractionPutsTheWallOnTheSurface) {
     const double r1 = GetParam()[0], tau = GetParam()[1], retraction = GetParam()[2], gap = 10.0;
     const RingResult retracted = circularCouette(tau, r1, r1 + gap, 1.0, retraction, true);
     if (plb::global::mpi().isMainProcessor())
@@ -200,7 +200,7 @@ TEST_P(CurvedWallOffsetSolidCoreAtRe40, TheBenchmarksRetractionPutsTheWallOnTheS
             "%.1e)\n",
             r1, tau, retraction, retracted.innerOffset, retracted.residual);
     // Sized for the smallest ring, whose curved flow fits the lattice least well: 0.10 of the wall speed at
-    // R1 = 4 (0.043 and 0.038 at R1 = 6 and 8 at u = 0.1, 0.056 at R1 = 8, tau 0.56).
+    // R1 = 4 (0.043 and 0.038 at R1 = 6 and 8 at u = 0.1, 0.054 at R1 = 8, tau 0.56).
     EXPECT_LT(retracted.residual, 0.12);
     EXPECT_NEAR(retracted.innerOffset, 0.0, 0.05);
 }
