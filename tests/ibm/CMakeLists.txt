@@ -28,7 +28,7 @@ set(fpoCi numerics.resolution=8 numerics.latticeVelocity=0.1 domain.upstream=5 d
 # retracted by 0.6 dx. With plain markers the coarse wake was 1.5 x the reference (L_w 1.48 D at Re 20,
 # 3.46 D at Re 40; the unretracted ring's wall sits about 1.2 dx outside the markers at R1 = 4, docs/ibm.md
 # session 6) and failed its band. 0.6 dx was measured at R1 = 8; at this R1 = 4 and tau 0.56 it leaves the wall
-# -0.017 dx from the surface (ibmCurvedWallOffsetTests, docs/ibm.md session 13).
+# -0.017 dx from the surface (ibmCurvedWallOffsetAtRe40Tests, docs/ibm.md session 13).
 # Measured with the core (session 12; 29 s and 44 s on 2 ranks in the suite): Re = 20 C_D 2.412,
 # L_w 0.989 D; Re = 40 C_D 1.790, L_w 2.590 D; slip 3e-6 and 6e-6.
 set(fpoCiWall obstacle.solidCore=true obstacle.retraction=0.6)
