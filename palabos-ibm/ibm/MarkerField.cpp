@@ -14,6 +14,11 @@
 namespace pibm {
 namespace {
 
+bool contains(const plb::Box3D& outer, const plb::Box3D& inner) {
+    return inner.x0 >= outer.x0 && inner.x1 <= outer.x1 && inner.y0 >= outer.y0 && inner.y1 <= outer.y1 &&
+           inner.z0 >= outer.z0 && inner.z1 <= outer.z1;
+}
+
 plb::Box3D unite(const plb::Box3D& a, const plb::Box3D& b) {
     return plb::Box3D(std::min(a.x0, b.x0), std::max(a.x1, b.x1), std::min(a.y0, b.y0), std::max(a.y1, b.y1),
                       std::min(a.z0, b.z0), std::max(a.z1, b.z1));
@@ -37,11 +42,17 @@ void sumOverRanks(double* values, int count) {
 MarkerField::MarkerField(const plb::MultiBlock3D& lattice, DeltaKernel kernel) : kernel_(kernel) {
     const plb::Box3D d = lattice.getBoundingBox();
     extent_ = {d.getNx(), d.getNy(), d.getNz()};
-    const int w = kernel_.envelopeWidth();
     const plb::MultiBlockManagement3D& source = lattice.getMultiBlockManagement();
-    const plb::MultiBlockManagement3D management(source.getSparseBlockStructure(),
-                                                 source.getThreadAttribution().clone(), w,
-                                                 source.getRefinementLevel());
+    layout_ = std::make_unique<plb::MultiBlockManagement3D>(
+        source.getSparseBlockStructure(), source.getThreadAttribution().clone(), kernel_.envelopeWidth(),
+        source.getRefinementLevel());
+    for (int a = 0; a < 3; ++a) periodic_[a] = lattice.periodicity().get(a);
+    allocateFields(plb::Box3D(0, 0, 0, 0, 0, 0));  // until the first setMarkers
+}
+
+void MarkerField::allocateFields(const plb::Box3D& box) {
+    fieldBox_ = box;
+    const plb::MultiBlockManagement3D management = plb::intersect(*layout_, box, true);
     velocity_ = std::make_unique<plb::MultiTensorField3D<double, 3>>(
         management, plb::defaultMultiBlockPolicy3D().getBlockCommunicator(),
         plb::defaultMultiBlockPolicy3D().getCombinedStatistics(),
@@ -52,15 +63,18 @@ MarkerField::MarkerField(const plb::MultiBlock3D& lattice, DeltaKernel kernel) :
         plb::defaultMultiBlockPolicy3D().getMultiScalarAccess<double>(), 1.0);
     force_ = std::make_unique<plb::MultiTensorField3D<double, 3>>(*velocity_);
     container_ = std::make_unique<plb::MultiContainerBlock3D>(*velocity_);
+    // Periodic only along an axis the box spans whole: elsewhere no support wraps (setMarkers).
+    const long lo[3] = {box.x0, box.y0, box.z0}, hi[3] = {box.x1, box.y1, box.z1};
     for (int a = 0; a < 3; ++a) {
-        periodic_[a] = lattice.periodicity().get(a);
-        velocity_->periodicity().toggle(a, periodic_[a]);
-        density_->periodicity().toggle(a, periodic_[a]);
-        force_->periodicity().toggle(a, periodic_[a]);
-        container_->periodicity().toggle(a, periodic_[a]);
+        const bool periodic = periodic_[a] && lo[a] == 0 && hi[a] == extent_[a] - 1;
+        velocity_->periodicity().toggle(a, periodic);
+        density_->periodicity().toggle(a, periodic);
+        force_->periodicity().toggle(a, periodic);
+        container_->periodicity().toggle(a, periodic);
     }
     plb::setToConstant(*density_, density_->getBoundingBox(), 1.0);
-    plb::setToConstant<double, 3>(*velocity_, velocity_->getBoundingBox(), plb::Array<double, 3>(0.0, 0.0, 0.0));
+    plb::setToConstant<double, 3>(*velocity_, velocity_->getBoundingBox(),
+                                  plb::Array<double, 3>(0.0, 0.0, 0.0));
     plb::setToConstant<double, 3>(*force_, force_->getBoundingBox(), plb::Array<double, 3>(0.0, 0.0, 0.0));
 }
 
@@ -103,6 +117,14 @@ void MarkerField::setMarkers(std::vector<Marker> markers) {
     clearing_ = hasSupport_ ? unite(support_, box) : box;
     support_ = box;
     hasSupport_ = true;
+    if (!contains(fieldBox_, clearing_)) {
+        // A new box with the margin on every side (G is rebuilt over clearingBox() by the next spread).
+        const plb::plint m = fieldMargin();
+        allocateFields(plb::Box3D(
+            std::max<plb::plint>(0, clearing_.x0 - m), std::min(extent_[0] - 1, clearing_.x1 + m),
+            std::max<plb::plint>(0, clearing_.y0 - m), std::min(extent_[1] - 1, clearing_.y1 + m),
+            std::max<plb::plint>(0, clearing_.z0 - m), std::min(extent_[2] - 1, clearing_.z1 + m)));
+    }
     plb::applyProcessingFunctional(new SelectMarkers(&geometry, kernel_), container_->getBoundingBox(),
                                    std::vector<plb::MultiBlock3D*>{container_.get()});
 }
@@ -131,7 +153,8 @@ std::vector<Vec3> MarkerField::gather(bool forces) const {
     });
     sumOverRanks(flat.data(), static_cast<int>(flat.size()));
     std::vector<Vec3> result(markers_.size());
-    for (std::size_t k = 0; k < result.size(); ++k) result[k] = {flat[3 * k], flat[3 * k + 1], flat[3 * k + 2]};
+    for (std::size_t k = 0; k < result.size(); ++k)
+        result[k] = {flat[3 * k], flat[3 * k + 1], flat[3 * k + 2]};
     return result;
 }
 

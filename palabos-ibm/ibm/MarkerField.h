@@ -21,6 +21,7 @@
 
 namespace plb {
 class MultiBlock3D;
+class MultiBlockManagement3D;
 class MultiContainerBlock3D;
 template <typename T>
 class MultiScalarField3D;
@@ -40,7 +41,10 @@ enum class ForceUpdate {
 class MarkerField {
 public:
     // `lattice`: the multi-block whose decomposition and periodicity the fields copy (after the fluid's
-    // boundaries are set, so that its periodicity is final).
+    // boundaries are set, so that its periodicity is final). The fields hold only fieldBox(): the
+    // lattice's blocks cropped to the markers' support and a margin, so that refreshing their envelopes
+    // costs in proportion to the body rather than the domain. setMarkers moves the box when the support
+    // leaves it.
     MarkerField(const plb::MultiBlock3D& lattice, DeltaKernel kernel);
     ~MarkerField();
     MarkerField(const MarkerField&) = delete;
@@ -58,6 +62,10 @@ public:
     // last setMarkers (where G and the lattice forces must be cleared).
     plb::Box3D supportBox() const { return support_; }
     plb::Box3D clearingBox() const { return clearing_; }
+    // Where the fields below are stored: clearingBox() and at least fieldMargin() cells around it (clipped to
+    // the domain), or the domain's whole extent along an axis where a support wraps periodically.
+    plb::Box3D fieldBox() const { return fieldBox_; }
+    int fieldMargin() const { return 2 * envelopeWidth() + 4; }
 
     plb::MultiTensorField3D<double, 3>& velocity() { return *velocity_; }  // u'
     plb::MultiScalarField3D<double>& density() { return *density_; }
@@ -70,11 +78,11 @@ public:
 
     // Collective reductions over the owned copies. Per marker, in the order of markers().
     std::vector<Vec3> gatherForces() const;
-    std::vector<Vec3> gatherVelocities() const;  // of the last interpolation
-    Vec3 totalLagrangianForce() const;           // sum_k g_k dV_k
-    Vec3 totalEulerianForce() const;             // sum_x G(x) over the bulk
-    long ownedCount() const;                     // must equal markers().size()
-    long heldCount() const;                      // copies over all blocks (redundancy)
+    std::vector<Vec3> gatherVelocities() const;    // of the last interpolation
+    Vec3 totalLagrangianForce() const;             // sum_k g_k dV_k
+    Vec3 totalEulerianForce() const;               // sum_x G(x) over the bulk
+    long ownedCount() const;                       // must equal markers().size()
+    long heldCount() const;                        // copies over all blocks (redundancy)
     double meanSlip(double referenceSpeed) const;  // mean |U_k - u(X_k)| / referenceSpeed
 
     // Sets every held copy's force from markers()[k].force (tests; forces normally come from the
@@ -83,12 +91,14 @@ public:
 
 private:
     std::vector<Vec3> gather(bool forces) const;
+    void allocateFields(const plb::Box3D& box);  // collective; the fields' values start at rest
 
     DeltaKernel kernel_;
     std::array<bool, 3> periodic_{};
     std::array<long, 3> extent_{};
     std::vector<Marker> markers_;
-    plb::Box3D support_, clearing_;
+    plb::Box3D support_, clearing_, fieldBox_;
+    std::unique_ptr<plb::MultiBlockManagement3D> layout_;  // the lattice's blocks, envelope of the kernel
     bool hasSupport_ = false;
     std::unique_ptr<plb::MultiTensorField3D<double, 3>> velocity_;
     std::unique_ptr<plb::MultiScalarField3D<double>> density_;

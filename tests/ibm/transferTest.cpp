@@ -38,18 +38,10 @@ std::vector<Marker> scatteredMarkers(long count, const plb::Box3D& d) {
 
 class Transfer : public ::testing::TestWithParam<KernelKind> {};
 
-TEST_P(Transfer, AdjointAndConservative) {
-    plb::MultiScalarField3D<double> templateBlock(40, 24, 20);
-    templateBlock.periodicity().toggle(0, true);
-    templateBlock.periodicity().toggle(2, true);
-    MarkerField field(templateBlock, DeltaKernel(GetParam()));
-    const plb::Box3D d = templateBlock.getBoundingBox();
-    const std::vector<Marker> markers = scatteredMarkers(300, d);
-    field.setMarkers(markers);
-    EXPECT_EQ(field.ownedCount(), 300);
-    EXPECT_GE(field.heldCount(), 300);
-
-    // u on every stored node (envelopes included), periodic in x and z.
+// Sets u on every stored node of the field (envelopes included; periodic in x and z), spreads the markers'
+// forces and interpolates u, and checks <S g, u> = <g, I u> and sum_x G = sum_k g_k dV_k to round-off.
+void expectAdjointAndConservative(MarkerField& field, const std::vector<Marker>& markers,
+                                  const plb::Box3D& d) {
     auto& velocity = field.velocity();
     const auto& management = velocity.getMultiBlockManagement();
     for (plb::plint id : management.getLocalInfo().getBlocks()) {
@@ -90,7 +82,79 @@ TEST_P(Transfer, AdjointAndConservative) {
     EXPECT_NEAR(euler, lagrange, 1e-12 * scale);
 
     const Vec3 fe = field.totalEulerianForce(), fl = field.totalLagrangianForce();
-    for (int c = 0; c < 3; ++c) EXPECT_NEAR(fe[c], fl[c], 1e-12 * 300);
+    const double n = static_cast<double>(markers.size());
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(fe[c], fl[c], 1e-12 * n);
+}
+
+bool contains(const plb::Box3D& outer, const plb::Box3D& inner) {
+    return inner.x0 >= outer.x0 && inner.x1 <= outer.x1 && inner.y0 >= outer.y0 && inner.y1 <= outer.y1 &&
+           inner.z0 >= outer.z0 && inner.z1 <= outer.z1;
+}
+
+TEST_P(Transfer, AdjointAndConservative) {
+    plb::MultiScalarField3D<double> templateBlock(40, 24, 20);
+    templateBlock.periodicity().toggle(0, true);
+    templateBlock.periodicity().toggle(2, true);
+    MarkerField field(templateBlock, DeltaKernel(GetParam()));
+    const plb::Box3D d = templateBlock.getBoundingBox();
+    const std::vector<Marker> markers = scatteredMarkers(300, d);
+    field.setMarkers(markers);
+    EXPECT_EQ(field.ownedCount(), 300);
+    EXPECT_GE(field.heldCount(), 300);
+    expectAdjointAndConservative(field, markers, d);
+}
+
+// The fields cover the markers' support and a margin, not the domain, and follow the markers: across the
+// blocks (and the ranks, on 2), and across the periodic face, where the box takes the whole axis.
+TEST_P(Transfer, FieldsFollowACompactCluster) {
+    plb::MultiScalarField3D<double> templateBlock(128, 24, 20);
+    templateBlock.periodicity().toggle(0, true);
+    templateBlock.periodicity().toggle(2, true);
+    MarkerField field(templateBlock, DeltaKernel(GetParam()));
+    const plb::Box3D d = templateBlock.getBoundingBox();
+    const plb::plint m = field.fieldMargin();
+    // 40 markers within 2 cells of a centre, with the forces and weights of scatteredMarkers.
+    auto clusterAt = [&](double cx) {
+        std::vector<Marker> markers = scatteredMarkers(40, d);
+        for (std::size_t k = 0; k < markers.size(); ++k) {
+            const double a = 0.7 * static_cast<double>(k);
+            markers[k].position = {cx + 2.0 * std::cos(a), 12.0 + 2.0 * std::sin(a),
+                                   10.0 + std::fmod(0.37 * k, 2.0)};
+        }
+        return markers;
+    };
+    plb::Box3D previous;
+    // Placed at x = 20; moved to 80 (the clearing box spans both places); held at 80 (the box stays);
+    // moved across the periodic face (x = 0.2).
+    for (const double cx : {20.0, 80.0, 80.0, 0.2}) {
+        SCOPED_TRACE("cluster centre x = " + std::to_string(cx));
+        const std::vector<Marker> markers = clusterAt(cx);
+        field.setMarkers(markers);
+        const plb::Box3D c = field.clearingBox(), f = field.fieldBox();
+        EXPECT_TRUE(contains(f, c));
+        EXPECT_TRUE(contains(d, f));
+        // Across the axes (y: 24 cells, not periodic; z: 20 cells): the margin on each side, clipped.
+        EXPECT_EQ(f.y0, std::max<plb::plint>(0, c.y0 - m));
+        EXPECT_EQ(f.y1, std::min<plb::plint>(d.y1, c.y1 + m));
+        EXPECT_EQ(f.z0, std::max<plb::plint>(0, c.z0 - m));
+        EXPECT_EQ(f.z1, std::min<plb::plint>(d.z1, c.z1 + m));
+        if (cx == 0.2) {  // the support wraps the periodic x face: the whole axis
+            EXPECT_EQ(f.x0, 0);
+            EXPECT_EQ(f.x1, d.x1);
+        } else if (contains(previous, c)) {  // no new box while the support stays inside the old one
+            EXPECT_EQ(f.x0, previous.x0);
+            EXPECT_EQ(f.x1, previous.x1);
+        } else {
+            EXPECT_EQ(f.x0, c.x0 - m);
+            EXPECT_EQ(f.x1, c.x1 + m);
+        }
+        if (cx == 20.0) {
+            EXPECT_LT(f.getNx(), d.getNx() / 2);
+        }
+        previous = f;
+        EXPECT_EQ(field.ownedCount(), 40);
+        expectAdjointAndConservative(field, markers, d);
+    }
 }
 
 INSTANTIATE_TEST_SUITE_P(Kernels, Transfer,
