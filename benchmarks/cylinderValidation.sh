@@ -63,6 +63,11 @@ for set in $sets; do
     re20oseen) run re20oseen_D16 $method $wide $oseen flow.Re=20 numerics.endTime=55 numerics.settledFrom=0.9 ;;
     re100oseen) run re100oseen_D16 $method $oseen domain.upstream=16 domain.downstream=24 domain.width=20 flow.Re=100 numerics.endTime=60 flow.perturbation=0.5 ;;
     re40oseen) run re40oseen_D16 $method $wide $oseen flow.Re=40 numerics.endTime=55 numerics.settledFrom=0.9 ;;
+    # Re 40 at half the lattice Mach number (u = 0.05, tau 0.56), the ring retracted by its offset at that tau
+    # (0.663 dx, ibmCurvedWallOffsetAtRe40Tests): 17 600 steps, about 2 h on 2 ranks (docs/ibm.md, session 14).
+    re40oseenMach) run re40oseenMach_D16 numerics.resolution=16 numerics.latticeVelocity=0.05 obstacle.solidCore=true \
+                     obstacle.retraction=0.663 domain.absorbing=2 $wide $oseen flow.Re=40 numerics.endTime=55 \
+                     numerics.settledFrom=0.9 ;;
     order) for d in $resolutions; do
              run "order_D$d" $common flow.Re=20 numerics.resolution="$d" numerics.latticeVelocity=0.1 numerics.endTime=30
            done

@@ -64,7 +64,7 @@ void MarkerField::allocateFields(const plb::Box3D& box) {
     force_ = std::make_unique<plb::MultiTensorField3D<double, 3>>(*velocity_);
     container_ = std::make_unique<plb::MultiContainerBlock3D>(*velocity_);
     // Periodic only along an axis the box spans whole: elsewhere no support wraps (setMarkers).
-    const long lo[3] = {box.x0, box.y0, box.z0}, hi[3] = {box.x1, box.y1, box.z1};
+    const plb::plint lo[3] = {box.x0, box.y0, box.z0}, hi[3] = {box.x1, box.y1, box.z1};
     for (int a = 0; a < 3; ++a) {
         const bool periodic = periodic_[a] && lo[a] == 0 && hi[a] == extent_[a] - 1;
         velocity_->periodicity().toggle(a, periodic);
@@ -121,9 +121,10 @@ void MarkerField::setMarkers(std::vector<Marker> markers) {
         // A new box with the margin on every side (G is rebuilt over clearingBox() by the next spread).
         const plb::plint m = fieldMargin();
         allocateFields(plb::Box3D(
-            std::max<plb::plint>(0, clearing_.x0 - m), std::min(extent_[0] - 1, clearing_.x1 + m),
-            std::max<plb::plint>(0, clearing_.y0 - m), std::min(extent_[1] - 1, clearing_.y1 + m),
-            std::max<plb::plint>(0, clearing_.z0 - m), std::min(extent_[2] - 1, clearing_.z1 + m)));
+            std::max<plb::plint>(0, clearing_.x0 - m), std::min<plb::plint>(extent_[0] - 1, clearing_.x1 + m),
+            std::max<plb::plint>(0, clearing_.y0 - m), std::min<plb::plint>(extent_[1] - 1, clearing_.y1 + m),
+            std::max<plb::plint>(0, clearing_.z0 - m),
+            std::min<plb::plint>(extent_[2] - 1, clearing_.z1 + m)));
     }
     plb::applyProcessingFunctional(new SelectMarkers(&geometry, kernel_), container_->getBoundingBox(),
                                    std::vector<plb::MultiBlock3D*>{container_.get()});

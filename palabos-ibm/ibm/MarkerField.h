@@ -64,6 +64,9 @@ public:
     plb::Box3D clearingBox() const { return clearing_; }
     // Where the fields below are stored: clearingBox() and at least fieldMargin() cells around it (clipped to
     // the domain), or the domain's whole extent along an axis where a support wraps periodically.
+    // A new box starts at rest (u' = 0, rho = 1, G = 0): interpolate only after applyForcing's spread.
+    // Every rank computes the same box from the same marker list (setMarkers' contract), so all agree on
+    // when to build one.
     plb::Box3D fieldBox() const { return fieldBox_; }
     int fieldMargin() const { return 2 * envelopeWidth() + 4; }
 

@@ -38,26 +38,28 @@ std::vector<Marker> scatteredMarkers(long count, const plb::Box3D& d) {
 
 class Transfer : public ::testing::TestWithParam<KernelKind> {};
 
-// Sets u on every stored node of the field (envelopes included; periodic in x and z), spreads the markers'
-// forces and interpolates u, and checks <S g, u> = <g, I u> and sum_x G = sum_k g_k dV_k to round-off.
-void expectAdjointAndConservative(MarkerField& field, const std::vector<Marker>& markers,
-                                  const plb::Box3D& d) {
+// Sets u' on the bulk of the field's blocks and lets Palabos refresh the envelopes (so that a missing
+// periodicity or neighbour of the cropped fields shows), spreads the markers' forces, interpolates
+// u = u' + c G (rho = 1) with the gain c = 1/2, and checks <S g, u> = <g, I u> and
+// sum_x G = sum_k g_k dV_k to round-off. Both sides are sum_k sum_x g_k.u(x) delta(x - X_k) dV_k, with
+// G's envelopes read by the interpolation as well.
+void expectAdjointAndConservative(MarkerField& field, const std::vector<Marker>& markers) {
+    constexpr double gain = 0.5;
     auto& velocity = field.velocity();
     const auto& management = velocity.getMultiBlockManagement();
     for (plb::plint id : management.getLocalInfo().getBlocks()) {
+        const plb::Box3D bulk = management.getBulk(id);
         auto& block = velocity.getComponent(id);
         const plb::Dot3D o = block.getLocation();
-        for (plb::plint x = 0; x < block.getNx(); ++x)
-            for (plb::plint y = 0; y < block.getNy(); ++y)
-                for (plb::plint z = 0; z < block.getNz(); ++z) {
-                    const double ax = static_cast<double>(((x + o.x) % d.getNx() + d.getNx()) % d.getNx());
-                    const double az = static_cast<double>(((z + o.z) % d.getNz() + d.getNz()) % d.getNz());
-                    const double ay = static_cast<double>(y + o.y);
-                    for (int c = 0; c < 3; ++c) block.get(x, y, z)[c] = pseudoRandom(ax, ay, az, c);
-                }
+        for (plb::plint x = bulk.x0; x <= bulk.x1; ++x)
+            for (plb::plint y = bulk.y0; y <= bulk.y1; ++y)
+                for (plb::plint z = bulk.z0; z <= bulk.z1; ++z)
+                    for (int c = 0; c < 3; ++c)
+                        block.get(x - o.x, y - o.y, z - o.z)[c] = pseudoRandom(x, y, z, c);
     }
+    velocity.duplicateOverlaps(plb::modif::staticVariables);
     field.spread();
-    field.interpolate(0.0, ForceUpdate::None);
+    field.interpolate(gain, ForceUpdate::None);
 
     double euler = 0.0;
     for (plb::plint id : management.getLocalInfo().getBlocks()) {
@@ -68,8 +70,10 @@ void expectAdjointAndConservative(MarkerField& field, const std::vector<Marker>&
         for (plb::plint x = bulk.x0; x <= bulk.x1; ++x)
             for (plb::plint y = bulk.y0; y <= bulk.y1; ++y)
                 for (plb::plint z = bulk.z0; z <= bulk.z1; ++z)
-                    for (int c = 0; c < 3; ++c)
-                        euler += u.get(x - o.x, y - o.y, z - o.z)[c] * g.get(x - o.x, y - o.y, z - o.z)[c];
+                    for (int c = 0; c < 3; ++c) {
+                        const double gc = g.get(x - o.x, y - o.y, z - o.z)[c];
+                        euler += (u.get(x - o.x, y - o.y, z - o.z)[c] + gain * gc) * gc;
+                    }
     }
     MPI_Allreduce(MPI_IN_PLACE, &euler, 1, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
     const std::vector<Vec3> iu = field.gatherVelocities();
@@ -101,7 +105,7 @@ TEST_P(Transfer, AdjointAndConservative) {
     field.setMarkers(markers);
     EXPECT_EQ(field.ownedCount(), 300);
     EXPECT_GE(field.heldCount(), 300);
-    expectAdjointAndConservative(field, markers, d);
+    expectAdjointAndConservative(field, markers);
 }
 
 // The fields cover the markers' support and a margin, not the domain, and follow the markers: across the
@@ -153,7 +157,7 @@ TEST_P(Transfer, FieldsFollowACompactCluster) {
         }
         previous = f;
         EXPECT_EQ(field.ownedCount(), 40);
-        expectAdjointAndConservative(field, markers, d);
+        expectAdjointAndConservative(field, markers);
     }
 }
 
