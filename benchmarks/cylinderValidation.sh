@@ -64,7 +64,8 @@ for set in $sets; do
     re100oseen) run re100oseen_D16 $method $oseen domain.upstream=16 domain.downstream=24 domain.width=20 flow.Re=100 numerics.endTime=60 flow.perturbation=0.5 ;;
     re40oseen) run re40oseen_D16 $method $wide $oseen flow.Re=40 numerics.endTime=55 numerics.settledFrom=0.9 ;;
     # Re 40 at half the lattice Mach number (u = 0.05, tau 0.56), the ring retracted by its offset at that tau
-    # (0.663 dx, ibmCurvedWallOffsetAtRe40Tests): 17 600 steps, about 2 h on 2 ranks (docs/ibm.md, session 14).
+    # (0.663 dx, ibmCurvedWallOffsetAtRe40Tests): 17 600 steps, about 2.3 h on 2 ranks at the 0.46 s per step of
+    # session 14 (docs/ibm.md; run there to t = 32 only: C_D 1.562, L_w 2.361 D).
     re40oseenMach) run re40oseenMach_D16 numerics.resolution=16 numerics.latticeVelocity=0.05 obstacle.solidCore=true \
                      obstacle.retraction=0.663 domain.absorbing=2 $wide $oseen flow.Re=40 numerics.endTime=55 \
                      numerics.settledFrom=0.9 ;;
