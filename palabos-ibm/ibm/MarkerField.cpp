@@ -14,16 +14,6 @@
 namespace pibm {
 namespace {
 
-bool contains(const plb::Box3D& outer, const plb::Box3D& inner) {
-    return inner.x0 >= outer.x0 && inner.x1 <= outer.x1 && inner.y0 >= outer.y0 && inner.y1 <= outer.y1 &&
-           inner.z0 >= outer.z0 && inner.z1 <= outer.z1;
-}
-
-plb::Box3D unite(const plb::Box3D& a, const plb::Box3D& b) {
-    return plb::Box3D(std::min(a.x0, b.x0), std::max(a.x1, b.x1), std::min(a.y0, b.y0), std::max(a.y1, b.y1),
-                      std::min(a.z0, b.z0), std::max(a.z1, b.z1));
-}
-
 template <typename Visit>
 void forEachHeld(plb::MultiContainerBlock3D& container, Visit visit) {
     for (plb::plint id : container.getMultiBlockManagement().getLocalInfo().getBlocks()) {
@@ -109,15 +99,15 @@ void MarkerField::setMarkers(std::vector<Marker> markers) {
             }
         }
         const plb::Box3D own(lo[0], hi[0], lo[1], hi[1], lo[2], hi[2]);
-        box = any ? unite(box, own) : own;
+        box = any ? plb::bound(box, own) : own;
         any = true;
         geometry.wrapped.push_back(p);
     }
     if (!any) box = plb::Box3D(0, 0, 0, 0, 0, 0);
-    clearing_ = hasSupport_ ? unite(support_, box) : box;
+    clearing_ = hasSupport_ ? plb::bound(support_, box) : box;
     support_ = box;
     hasSupport_ = true;
-    if (!contains(fieldBox_, clearing_)) {
+    if (!plb::contained(clearing_, fieldBox_)) {
         // A new box with the margin on every side (G is rebuilt over clearingBox() by the next spread).
         const plb::plint m = fieldMargin();
         allocateFields(plb::Box3D(

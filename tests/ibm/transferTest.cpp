@@ -90,17 +90,26 @@ void expectAdjointAndConservative(MarkerField& field, const std::vector<Marker>&
     for (int c = 0; c < 3; ++c) EXPECT_NEAR(fe[c], fl[c], 1e-12 * n);
 }
 
-bool contains(const plb::Box3D& outer, const plb::Box3D& inner) {
-    return inner.x0 >= outer.x0 && inner.x1 <= outer.x1 && inner.y0 >= outer.y0 && inner.y1 <= outer.y1 &&
-           inner.z0 >= outer.z0 && inner.z1 <= outer.z1;
-}
+// A marker field on a lattice layout of nx x ny x nz nodes, periodic in x and z (y has walls).
+struct PeriodicXZField {
+    plb::MultiScalarField3D<double> layout;
+    MarkerField field;
+    plb::Box3D domain;
+    PeriodicXZField(plb::plint nx, plb::plint ny, plb::plint nz, KernelKind kernel)
+        : layout(nx, ny, nz),
+          field(periodicInXAndZ(layout), DeltaKernel(kernel)),
+          domain(layout.getBoundingBox()) {}
+    static plb::MultiScalarField3D<double>& periodicInXAndZ(plb::MultiScalarField3D<double>& block) {
+        block.periodicity().toggle(0, true);
+        block.periodicity().toggle(2, true);
+        return block;
+    }
+};
 
 TEST_P(Transfer, AdjointAndConservative) {
-    plb::MultiScalarField3D<double> templateBlock(40, 24, 20);
-    templateBlock.periodicity().toggle(0, true);
-    templateBlock.periodicity().toggle(2, true);
-    MarkerField field(templateBlock, DeltaKernel(GetParam()));
-    const plb::Box3D d = templateBlock.getBoundingBox();
+    PeriodicXZField layout(40, 24, 20, GetParam());
+    MarkerField& field = layout.field;
+    const plb::Box3D d = layout.domain;
     const std::vector<Marker> markers = scatteredMarkers(300, d);
     field.setMarkers(markers);
     EXPECT_EQ(field.ownedCount(), 300);
@@ -111,11 +120,9 @@ TEST_P(Transfer, AdjointAndConservative) {
 // The fields cover the markers' support and a margin, not the domain, and follow the markers: across the
 // blocks (and the ranks, on 2), and across the periodic face, where the box takes the whole axis.
 TEST_P(Transfer, FieldsFollowACompactCluster) {
-    plb::MultiScalarField3D<double> templateBlock(128, 24, 20);
-    templateBlock.periodicity().toggle(0, true);
-    templateBlock.periodicity().toggle(2, true);
-    MarkerField field(templateBlock, DeltaKernel(GetParam()));
-    const plb::Box3D d = templateBlock.getBoundingBox();
+    PeriodicXZField layout(128, 24, 20, GetParam());
+    MarkerField& field = layout.field;
+    const plb::Box3D d = layout.domain;
     const plb::plint m = field.fieldMargin();
     // 40 markers within 2 cells of a centre, with the forces and weights of scatteredMarkers.
     auto clusterAt = [&](double cx) {
@@ -135,8 +142,8 @@ TEST_P(Transfer, FieldsFollowACompactCluster) {
         const std::vector<Marker> markers = clusterAt(cx);
         field.setMarkers(markers);
         const plb::Box3D c = field.clearingBox(), f = field.fieldBox();
-        EXPECT_TRUE(contains(f, c));
-        EXPECT_TRUE(contains(d, f));
+        EXPECT_TRUE(plb::contained(c, f));
+        EXPECT_TRUE(plb::contained(f, d));
         // Across the axes (y: 24 cells, not periodic; z: 20 cells): the margin on each side, clipped.
         EXPECT_EQ(f.y0, std::max<plb::plint>(0, c.y0 - m));
         EXPECT_EQ(f.y1, std::min<plb::plint>(d.y1, c.y1 + m));
@@ -145,7 +152,7 @@ TEST_P(Transfer, FieldsFollowACompactCluster) {
         if (cx == 0.2) {  // the support wraps the periodic x face: the whole axis
             EXPECT_EQ(f.x0, 0);
             EXPECT_EQ(f.x1, d.x1);
-        } else if (contains(previous, c)) {  // no new box while the support stays inside the old one
+        } else if (plb::contained(c, previous)) {  // no new box while the support stays inside the old one
             EXPECT_EQ(f.x0, previous.x0);
             EXPECT_EQ(f.x1, previous.x1);
         } else {
