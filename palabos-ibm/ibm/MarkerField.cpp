@@ -108,13 +108,12 @@ void MarkerField::setMarkers(std::vector<Marker> markers) {
     support_ = box;
     hasSupport_ = true;
     if (!plb::contained(clearing_, fieldBox_)) {
-        // A new box with the margin on every side (G is rebuilt over clearingBox() by the next spread).
-        const plb::plint m = fieldMargin();
-        allocateFields(plb::Box3D(
-            std::max<plb::plint>(0, clearing_.x0 - m), std::min<plb::plint>(extent_[0] - 1, clearing_.x1 + m),
-            std::max<plb::plint>(0, clearing_.y0 - m), std::min<plb::plint>(extent_[1] - 1, clearing_.y1 + m),
-            std::max<plb::plint>(0, clearing_.z0 - m),
-            std::min<plb::plint>(extent_[2] - 1, clearing_.z1 + m)));
+        // A new box with the margin on every side, clipped (G is rebuilt over clearingBox() by the next
+        // spread).
+        plb::Box3D stored;
+        plb::intersect(clearing_.enlarge(fieldMargin()),
+                       plb::Box3D(0, extent_[0] - 1, 0, extent_[1] - 1, 0, extent_[2] - 1), stored);
+        allocateFields(stored);
     }
     plb::applyProcessingFunctional(new SelectMarkers(&geometry, kernel_), container_->getBoundingBox(),
                                    std::vector<plb::MultiBlock3D*>{container_.get()});
