@@ -56,6 +56,8 @@ method="numerics.resolution=16 numerics.latticeVelocity=0.1 obstacle.solidCore=t
 wide="domain.upstream=32 domain.downstream=24 domain.width=40"
 oseen="domain.farField=oseen domain.absorbingMemory=5"
 small="domain.upstream=16 domain.downstream=24 domain.width=20"
+smallLong="domain.upstream=16 domain.downstream=40 domain.width=20"
+wideLong="domain.upstream=32 domain.downstream=40 domain.width=40"
 # Re 40 at u = 0.1 to 55 D/U with the core and layers; resolution and retraction go with each set.
 re40="numerics.latticeVelocity=0.1 obstacle.solidCore=true domain.absorbing=2 flow.Re=40 numerics.endTime=55 numerics.settledFrom=0.9"
 for set in $sets; do
@@ -79,6 +81,11 @@ for set in $sets; do
     # cells; about 25 and 71 min on 2 ranks.
     re40small) run re40small_D16 numerics.resolution=16 obstacle.retraction=0.628 $re40 $oseen $small ;;
     re40fine)  run re40fine_D24 numerics.resolution=24 obstacle.retraction=0.585 $re40 $oseen $small ;;
+    # Re 40 with the outlet 40 D behind the body instead of 24 (session 16): D = 16, retraction 0.628 dx, in the
+    # 16 / 40 / 20 D domain (1 146 880 cells, about 25 min on 2 ranks) and in the wide 32 / 40 / 40 D domain
+    # (2 949 120 cells, about 65 min on 2 ranks).
+    re40smallLong) run re40smallLong_D16 numerics.resolution=16 obstacle.retraction=0.628 $re40 $oseen $smallLong ;;
+    re40wideLong)  run re40wideLong_D16 numerics.resolution=16 obstacle.retraction=0.628 $re40 $oseen $wideLong ;;
     order) for d in $resolutions; do
              run "order_D$d" $common flow.Re=20 numerics.resolution="$d" numerics.latticeVelocity=0.1 numerics.endTime=30
            done
