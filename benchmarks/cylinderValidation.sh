@@ -82,7 +82,7 @@ for set in $sets; do
     re40small) run re40small_D16 numerics.resolution=16 obstacle.retraction=0.628 $re40 $oseen $small ;;
     re40fine)  run re40fine_D24 numerics.resolution=24 obstacle.retraction=0.585 $re40 $oseen $small ;;
     # Re 40 with the outlet 40 D behind the body instead of 24 (session 16): D = 16, retraction 0.628 dx, in the
-    # 16 / 40 / 20 D domain (1 146 880 cells, about 25 min on 2 ranks) and in the wide 32 / 40 / 40 D domain
+    # 16 / 40 / 20 D domain (1 146 880 cells, about 25-29 min on 2 ranks) and in the wide 32 / 40 / 40 D domain
     # (2 949 120 cells, about 65 min on 2 ranks).
     re40smallLong) run re40smallLong_D16 numerics.resolution=16 obstacle.retraction=0.628 $re40 $oseen $smallLong ;;
     re40wideLong)  run re40wideLong_D16 numerics.resolution=16 obstacle.retraction=0.628 $re40 $oseen $wideLong ;;
