@@ -60,6 +60,8 @@ smallLong="domain.upstream=16 domain.downstream=40 domain.width=20"
 wideLong="domain.upstream=32 domain.downstream=40 domain.width=40"
 # Re 40 at u = 0.1 to 55 D/U with the core and layers; resolution and retraction go with each set.
 re40="numerics.latticeVelocity=0.1 obstacle.solidCore=true domain.absorbing=2 flow.Re=40 numerics.endTime=55 numerics.settledFrom=0.9"
+# D = 16 with its ring retracted by the offset at tau 0.62 (0.628 dx, docs/ibm.md session 13), Oseen faces.
+re40d16="numerics.resolution=16 obstacle.retraction=0.628 $re40 $oseen"
 for set in $sets; do
   case $set in
     re20)  run re20_D16  $method $wide flow.Re=20 numerics.endTime=30 numerics.settledFrom=0.9 ;;
@@ -79,13 +81,13 @@ for set in $sets; do
     # 0.585 dx at tau 0.68, ibmCurvedWallOffsetAtRe40Tests). At t = 32 and D = 16 this domain moves the wake by
     # 0.0015 D against the wide one and raises C_D by 2.9 % (docs/ibm.md, session 15). 819 200 and 1 843 200
     # cells; about 25 and 71 min on 2 ranks.
-    re40small) run re40small_D16 numerics.resolution=16 obstacle.retraction=0.628 $re40 $oseen $small ;;
+    re40small) run re40small_D16 $re40d16 $small ;;
     re40fine)  run re40fine_D24 numerics.resolution=24 obstacle.retraction=0.585 $re40 $oseen $small ;;
     # Re 40 with the outlet 40 D behind the body instead of 24 (session 16): D = 16, retraction 0.628 dx, in the
     # 16 / 40 / 20 D domain (1 146 880 cells, about 25-29 min on 2 ranks) and in the wide 32 / 40 / 40 D domain
     # (2 949 120 cells, about 65 min on 2 ranks).
-    re40smallLong) run re40smallLong_D16 numerics.resolution=16 obstacle.retraction=0.628 $re40 $oseen $smallLong ;;
-    re40wideLong)  run re40wideLong_D16 numerics.resolution=16 obstacle.retraction=0.628 $re40 $oseen $wideLong ;;
+    re40smallLong) run re40smallLong_D16 $re40d16 $smallLong ;;
+    re40wideLong)  run re40wideLong_D16  $re40d16 $wideLong ;;
     order) for d in $resolutions; do
              run "order_D$d" $common flow.Re=20 numerics.resolution="$d" numerics.latticeVelocity=0.1 numerics.endTime=30
            done
