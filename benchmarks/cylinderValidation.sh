@@ -62,6 +62,28 @@ wideLong="domain.upstream=32 domain.downstream=40 domain.width=40"
 re40="numerics.latticeVelocity=0.1 obstacle.solidCore=true domain.absorbing=2 flow.Re=40 numerics.endTime=55 numerics.settledFrom=0.9"
 # D = 16 with its ring retracted by the offset at tau 0.62 (0.628 dx, docs/ibm.md session 13), Oseen faces.
 re40d16="numerics.resolution=16 obstacle.retraction=0.628 $re40 $oseen"
+# Observed order p from three resolutions of one quantity: Q(D) = Q_inf + a D^-p (any ratios; bisection on
+# p). Arguments: results.txt, the runs' name prefix, the quantity's key in results.txt (C_D or L_w).
+fitOrder() {
+  python3 - "$@" <<'PY' | tee -a "$out/results.txt"
+import re, sys
+path, prefix, key = sys.argv[1:4]
+pattern = re.compile(r"%s_D(\d+)\s.*\b%s=([-0-9.]+)" % (re.escape(prefix), re.escape(key)))
+rows = [(int(m.group(1)), float(m.group(2))) for m in (pattern.match(l) for l in open(path)) if m][-3:]
+if len(rows) < 3: sys.exit()
+(d1, c1), (d2, c2), (d3, c3) = rows
+q = (c1 - c2) / (c2 - c3) if c2 != c3 else float("nan")
+g = lambda p: (d1 ** -p - d2 ** -p) / (d2 ** -p - d3 ** -p) - q
+if not q > 0 or g(0.05) * g(6.0) > 0:
+    print("%s %s: no monotone convergence over D = %d, %d, %d" % (prefix, key, d1, d2, d3)); sys.exit()
+lo, hi = 0.05, 6.0
+for _ in range(80):
+    mid = 0.5 * (lo + hi)
+    lo, hi = (mid, hi) if g(lo) * g(mid) > 0 else (lo, mid)
+p = 0.5 * (lo + hi); a = (c1 - c2) / (d1 ** -p - d2 ** -p)
+print("%s %s: observed order p = %.2f over D = %d, %d, %d; extrapolated (D -> inf) %.4f" % (prefix, key, p, d1, d2, d3, c3 - a * d3 ** -p))
+PY
+}
 for set in $sets; do
   case $set in
     re20)  run re20_D16  $method $wide flow.Re=20 numerics.endTime=30 numerics.settledFrom=0.9 ;;
@@ -91,25 +113,18 @@ for set in $sets; do
     order) for d in $resolutions; do
              run "order_D$d" $common flow.Re=20 numerics.resolution="$d" numerics.latticeVelocity=0.1 numerics.endTime=30
            done
-           # Observed order p from the last three: C_D(D) = C_inf + a D^-p (any ratios; bisection on p).
-           python3 - "$out/results.txt" <<'PY' | tee -a "$out/results.txt"
-import math, re, sys
-rows = [(int(m.group(1)), float(m.group(2))) for m in
-        (re.match(r"order_D(\d+)\s+C_D=([-0-9.]+)", l) for l in open(sys.argv[1])) if m][-3:]
-if len(rows) < 3: sys.exit()
-(d1, c1), (d2, c2), (d3, c3) = rows
-q = (c1 - c2) / (c2 - c3) if c2 != c3 else float("nan")
-g = lambda p: (d1 ** -p - d2 ** -p) / (d2 ** -p - d3 ** -p) - q
-if not q > 0 or g(0.05) * g(6.0) > 0:
-    print("no monotone convergence over D = %d, %d, %d" % (d1, d2, d3)); sys.exit()
-lo, hi = 0.05, 6.0
-for _ in range(80):
-    mid = 0.5 * (lo + hi)
-    lo, hi = (mid, hi) if g(lo) * g(mid) > 0 else (lo, mid)
-p = 0.5 * (lo + hi); a = (c1 - c2) / (d1 ** -p - d2 ** -p)
-print("observed order p = %.2f over D = %d, %d, %d; extrapolated C_D(D -> inf) = %.4f" % (p, d1, d2, d3, c3 - a * d3 ** -p))
-PY
-           ;;
+           fitOrder "$out/results.txt" order C_D ;;
+    # Re 40 against the resolution in 16 / 24 / 20 D (session 17): D = 12, 16, 20 and 24 at u = 0.1 to 55 D/U,
+    # each ring retracted by the solid-core ring's offset at its tau (0.638, 0.628, 0.62 and 0.585 dx at tau
+    # 0.59, 0.62, 0.65 and 0.68; ibmCurvedWallOffsetAtRe40Tests). 460 800 to 1 843 200 cells; about 6, 20, 30
+    # and 70 min on 2 ranks. The wake length and C_D with their observed orders over the three finest.
+    re40order)
+      run re40order_D12 numerics.resolution=12 obstacle.retraction=0.638 $re40 $oseen $small
+      run re40order_D16 $re40d16 $small
+      run re40order_D20 numerics.resolution=20 obstacle.retraction=0.62 $re40 $oseen $small
+      run re40order_D24 numerics.resolution=24 obstacle.retraction=0.585 $re40 $oseen $small
+      fitOrder "$out/results.txt" re40order L_w
+      fitOrder "$out/results.txt" re40order C_D ;;
     *) echo "unknown set $set" >&2; exit 2 ;;
   esac
 done

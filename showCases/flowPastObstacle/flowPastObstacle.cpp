@@ -3,10 +3,11 @@
 // across a thin periodic span (quasi-2D) or a sphere. Lengths in D, times in D/U. Inflow at x = 0
 // (velocity U), outflow at x = L, lateral faces far-field (velocity U), periodic, or open (pressure: density
 // 1, the displaced fluid leaves sideways; with absorbing layers toward a running mean). Writes forces.csv
-// (C_D, C_L, slip per sample) and summary.json: drag_coefficient, lift_coefficient (means over the
-// settled part), strouhal (null without shedding), wake_length (D, from the centre line at the end,
-// measured from the surface, not from the markers when obstacle.retraction moves them inside; the
-// profile it is read from is centreline.csv),
+// (per sample: C_D, C_L, slip, and L_w, the centre line's recirculation bubble behind the surface in D: 0
+// without one, -1 when it does not close inside the domain; steady wakes only) and summary.json:
+// drag_coefficient, lift_coefficient (means over the settled part), strouhal (null without shedding),
+// wake_length (D, from the centre line at the end, measured from the surface, not from the markers when
+// obstacle.retraction moves them inside; the profile it is read from is centreline.csv),
 // slip_residual, blockage, and the stage costs.
 //
 // obstacle.shape = stl: the surface of obstacle.file (ASCII or binary STL; a relative path from the working
@@ -556,13 +557,35 @@ int run(int argc, char** argv) {
                      [&](long) { coreForce = core->apply(); });
     pipeline.add("ibm-forcing", ibmParameters.describe() + ", " + std::to_string(markers.size()) + " markers",
                  [&](long) { ib->applyForcing(); });
+    // The velocity on the centre line, x = 0 ... nx - 1 (collective). The line y = (ny - 1) / 2 lies between
+    // two node rows when ny is even: their mean.
+    const auto centreLine = [&fluid, &center, nx, nz] {
+        const auto zc = static_cast<plb::plint>(nz / 2);
+        const auto y0 = static_cast<plb::plint>(std::floor(center[1])),
+                   y1 = static_cast<plb::plint>(std::ceil(center[1]));
+        std::vector<Vec3> line = fluid->velocities(plb::Box3D(0, nx - 1, y0, y0, zc, zc));
+        const std::vector<Vec3> other = fluid->velocities(plb::Box3D(0, nx - 1, y1, y1, zc, zc));
+        for (std::size_t i = 0; i < line.size(); ++i)
+            for (int a = 0; a < 3; ++a) line[i][a] = 0.5 * (line[i][a] + other[i][a]);
+        return line;
+    };
+    // The recirculation bubble behind the surface on that line (WakeLength.h), in D: 0 when no node is
+    // reversed, nothing when it does not close inside the domain.
+    const auto wakeInDiameters = [&center, radius,
+                                  n](const std::vector<Vec3>& line) -> std::optional<double> {
+        std::vector<double> ux(line.size());
+        for (std::size_t i = 0; i < line.size(); ++i) ux[i] = line[i][0];
+        if (const std::optional<double> length = wakeLength(ux, center[0] + radius, 3.0 * n))
+            return *length / n;
+        return std::nullopt;
+    };
     std::unique_ptr<CsvSeries> series;
     if (!dryRun)
         series = std::make_unique<CsvSeries>(
-            context.outputPath("forces.csv"), std::vector<std::string>{"t", "C_D", "C_L", "slip"},
+            context.outputPath("forces.csv"), std::vector<std::string>{"t", "C_D", "C_L", "slip", "L_w"},
             restart.empty() ? CsvSeries::Mode::Create : CsvSeries::Mode::Continue);
     pipeline.add(
-        "diagnostics", "C_D, C_L, slip -> forces.csv",
+        "diagnostics", "C_D, C_L, slip, wake length -> forces.csv",
         [&](long step) {
             const BodyLoad load = bodyLoads(bodies, markers, ib->field().gatherForces(), 0.0)[0];
             const double slip = ib->measureSlip(uLattice);
@@ -572,7 +595,9 @@ int run(int argc, char** argv) {
                 throw Divergence("drag coefficient", cd, step, "the " + shape + "'s markers",
                                  "a finite force on the obstacle");
             const double t = static_cast<double>(step) * units.dt();
-            if (series) series->append({t, cd, cl, slip});
+            // The instantaneous bubble on the centre line: steady wakes only (-1: it does not close).
+            const double wakeNow = wakeInDiameters(centreLine()).value_or(-1.0);
+            if (series) series->append({t, cd, cl, slip, wakeNow});
             samples["t"].push_back(t);
             samples["cd"].push_back(cd);
             samples["cl"].push_back(cl);
@@ -638,16 +663,9 @@ int run(int argc, char** argv) {
     context.summary()["strouhal"] = st > 0.0 ? Json(st) : Json();
     context.summary()["slip_residual"] = ib->measureSlip(uLattice);
     context.summary()["slip_residual_mean"] = mean(settledSlip);
-    // Wake length: behind the obstacle, along the centre line, to where u_x turns positive.
-    // The centre line y = (ny - 1) / 2 lies between two node rows when ny is even: their mean.
-    const auto zc = static_cast<plb::plint>(nz / 2);
-    const auto y0 = static_cast<plb::plint>(std::floor(center[1])),
-               y1 = static_cast<plb::plint>(std::ceil(center[1]));
-    std::vector<Vec3> u = fluid->velocities(plb::Box3D(0, nx - 1, y0, y0, zc, zc));
-    const std::vector<Vec3> u1 = fluid->velocities(plb::Box3D(0, nx - 1, y1, y1, zc, zc));
-    for (std::size_t i = 0; i < u.size(); ++i)
-        for (int a = 0; a < 3; ++a) u[i][a] = 0.5 * (u[i][a] + u1[i][a]);
-    {  // the centre-line profile at the end: x from the obstacle's centre and u, in D and U
+    // The centre-line profile at the end: x from the obstacle's centre and u, in D and U.
+    const std::vector<Vec3> u = centreLine();
+    {
         CsvSeries line(context.outputPath("centreline.csv"), {"x", "u_x", "u_y"}, CsvSeries::Mode::Create);
         for (std::size_t i = 0; i < u.size(); ++i)
             line.append({(static_cast<double>(i) - center[0]) / n, u[i][0] / uLattice, u[i][1] / uLattice});
@@ -655,12 +673,8 @@ int run(int argc, char** argv) {
     // The bubble whose core lies within 3 D behind the surface (WakeLength.h), in D; null when it sheds, or
     // when the bubble does not close inside the domain.
     Json wake;
-    if (st == 0.0) {
-        std::vector<double> ux(u.size());
-        for (std::size_t i = 0; i < u.size(); ++i) ux[i] = u[i][0];
-        if (const std::optional<double> length = wakeLength(ux, center[0] + radius, 3.0 * n))
-            wake = *length / n;
-    }
+    if (st == 0.0)
+        if (const std::optional<double> length = wakeInDiameters(u)) wake = *length;
     context.summary()["wake_length"] = wake;
     context.finish();
     return 0;

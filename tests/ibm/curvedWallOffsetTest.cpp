@@ -185,7 +185,9 @@ namespace {
 // retraction), with tau = 0.5 + 3 u D / Re at Re 40: at u = 0.1, 0.56, 0.59 and 0.62 at D = 8, 12 and 16 with
 // the benchmarks' 0.6 dx; at u = 0.05 and D = 16, 0.56 with 0.663 dx (between 0.655, +0.011 dx, and 0.67,
 // -0.012 dx; measured +0.005 dx); at u = 0.1 and D = 24, 0.68 with 0.585 dx (between 0.58, +0.007 dx, and
-// 0.6, -0.015 dx; measured +0.002 dx; docs/ibm.md, session 15). The ring's offset without retraction is 0.64
+// 0.6, -0.015 dx; measured +0.002 dx; docs/ibm.md, session 15); at u = 0.1 and D = 12, 0.59 with 0.638 dx
+// (0.6 gives +0.034 dx; measured -0.003 dx) and at D = 20, 0.65 with 0.62 dx (0.608, +0.038 dx, and 0.65,
+// -0.035 dx; measured 0.000 dx; docs/ibm.md, session 17). The ring's offset without retraction is 0.64
 // dx at u = 0.1 and 0.68 dx at R1 = 8, tau 0.56 (docs/ibm.md, session 13); the retracted walls are measured
 // within 0.035 dx of the surface. Bound 0.05 dx: at Re 40 the wake moves by about 11 delta / D for a wall
 // offset delta (a larger body at a larger Re). That is 0.034 D at D = 16, a seventh of the reference band's
@@ -206,12 +208,12 @@ TEST_P(CurvedWallOffsetSolidCoreAtRe40, TheRunsRetractionPutsTheWallOnTheSurface
     EXPECT_NEAR(retracted.innerOffset, 0.0, 0.05);
 }
 
-INSTANTIATE_TEST_SUITE_P(RadiusTauAndRetraction, CurvedWallOffsetSolidCoreAtRe40,
-                         ::testing::Values(std::array<double, 3>{4.0, 0.56, 0.6},
-                                           std::array<double, 3>{6.0, 0.59, 0.6},
-                                           std::array<double, 3>{8.0, 0.62, 0.6},
-                                           std::array<double, 3>{8.0, 0.56, 0.663},
-                                           std::array<double, 3>{12.0, 0.68, 0.585}));
+INSTANTIATE_TEST_SUITE_P(
+    RadiusTauAndRetraction, CurvedWallOffsetSolidCoreAtRe40,
+    ::testing::Values(std::array<double, 3>{4.0, 0.56, 0.6}, std::array<double, 3>{6.0, 0.59, 0.6},
+                      std::array<double, 3>{8.0, 0.62, 0.6}, std::array<double, 3>{8.0, 0.56, 0.663},
+                      std::array<double, 3>{12.0, 0.68, 0.585}, std::array<double, 3>{6.0, 0.59, 0.638},
+                      std::array<double, 3>{10.0, 0.65, 0.62}));
 
 }  // namespace
 }  // namespace pibm
