@@ -125,6 +125,12 @@ for set in $sets; do
       run re40order_D24 numerics.resolution=24 obstacle.retraction=0.585 $re40 $oseen $small
       fitOrder "$out/results.txt" re40order L_w
       fitOrder "$out/results.txt" re40order C_D ;;
+    # Re 40 at D = 16 with the paper's direct forcing (eq. 5) in 16 / 24 / 20 D to t = 80 (session 17): the ring
+    # retracted by 0.575 dx, the direct scheme's offset at tau 0.62 (CurvedWallOffsetDirectForcing); plain BGK
+    # bulk. The warm-started Guo ring carries a growing mode there (diverged at t = 107; docs/ibm.md). 819 200
+    # cells, 12 800 steps, about 16 min on 2 ranks.
+    re40direct) run re40direct_D16 numerics.resolution=16 obstacle.retraction=0.575 ibm.forcing=direct $re40 $oseen \
+                  $small numerics.endTime=80 ;;
     *) echo "unknown set $set" >&2; exit 2 ;;
   esac
 done

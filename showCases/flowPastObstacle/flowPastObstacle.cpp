@@ -470,6 +470,15 @@ int run(int argc, char** argv) {
             "lateral outflow at zero again; set domain.absorbingMemory (5 D/U) to leave it free");
     if (blockage > 0.05 + 1e-12)
         context.log().warn("blockage " + std::to_string(100.0 * blockage) + " % (> 5 %) raises the drag");
+    // Measured up to tau 0.62 (docs/ibm.md, session 17): the cored ring under warm-started Guo forcing grows
+    // a mode that diverged at t = 61, 81 and 107 D/U at D = 8, 12 and 16 (Re 40); direct forcing did not.
+    if (solidCore && ibmParameters.scheme == ForcingScheme::Guo && ibmParameters.warmStart &&
+        1.0 / model.omega < 0.65)
+        context.log().warn(
+            "obstacle.solidCore with ibm.forcing = guo and the warm start at tau " +
+            std::to_string(1.0 / model.omega).substr(0, 5) +
+            ": a slowly growing mode inside the body diverged after 60-110 D/U at Re 40 (docs/ibm.md, "
+            "session 17); for long steady runs use ibm.forcing=direct");
     context.recordUnits(units);
 
     std::unique_ptr<Fluid> fluid = makeFluid(model, nx, ny, nz);

@@ -8,11 +8,12 @@
 
 namespace pibm {
 
-inline std::unique_ptr<Fluid> restingPeriodicFluid(double tau, plb::plint nx, plb::plint ny, plb::plint nz) {
+inline std::unique_ptr<Fluid> restingPeriodicFluid(double tau, plb::plint nx, plb::plint ny, plb::plint nz,
+                                                   bool forced = true) {
     FluidModel model;
     model.lattice = LatticeKind::D3Q19;
     model.omega = 1.0 / tau;
-    model.forced = true;
+    model.forced = forced;
     auto fluid = makeFluid(model, nx, ny, nz);
     fluid->setBoundaries(DomainBoundaries{});
     fluid->initialize(1.0, {0.0, 0.0, 0.0});

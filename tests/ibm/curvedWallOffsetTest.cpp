@@ -66,16 +66,17 @@ void appendRing(std::vector<Marker>& markers, double cx, double cy, double radiu
 // solidCore: the inner wall is flowPastObstacle's obstacle.solidCore body instead, one ring with the nodes
 // inside it that no kernel reaches held at rest (SolidCore.h); it is at rest and the outer wall turns.
 RingResult circularCouette(double tau, double r1, double r2, double spacing, double retraction,
-                           bool solidCore = false) {
+                           bool solidCore = false, ForcingScheme scheme = ForcingScheme::Guo) {
     const int innerLayers = solidCore ? 1 : 4, outerLayers = 2;
     const double omega = 0.02 / r1;  // wall speed 0.02 (of the inner wall, or at R1 of the outer one)
     const double innerOmega = solidCore ? 0.0 : omega, outerOmega = solidCore ? omega : 0.0;
     const auto half = static_cast<plb::plint>(std::ceil(r2 + retraction + outerLayers + 3.0));
     const plb::plint n = 2 * half, nz = 4;
     const double cx = static_cast<double>(half) - 0.5 + 0.25, cy = static_cast<double>(half) - 0.5 + 0.125;
-    auto fluid = restingPeriodicFluid(tau, n, n, nz);
+    auto fluid = restingPeriodicFluid(tau, n, n, nz, scheme == ForcingScheme::Guo);
     IbmParameters p;
     p.iterations = 5;
+    p.scheme = scheme;
     auto ib = makeImmersedBoundary(*fluid, p);
     std::vector<Marker> markers;
     for (int j = 0; j < innerLayers && r1 - retraction - j >= 1.0; ++j)  // the inside, down to 1 dx
@@ -214,6 +215,31 @@ INSTANTIATE_TEST_SUITE_P(
                       std::array<double, 3>{8.0, 0.62, 0.6}, std::array<double, 3>{8.0, 0.56, 0.663},
                       std::array<double, 3>{12.0, 0.68, 0.585}, std::array<double, 3>{6.0, 0.59, 0.638},
                       std::array<double, 3>{10.0, 0.65, 0.62}));
+
+// The paper's direct forcing (eq. 5, ibm.forcing = direct) on the same cored ring. At D = 8, Re 40 (R1 = 4,
+// tau 0.56) the Guo scheme's 0.6 dx gives -0.030 dx (Guo: -0.017 dx; 0.8 and 1.0 dx give -0.211 and -0.419
+// dx). At D = 16, Re 40 (R1 = 8, tau 0.62) the Guo scheme's 0.628 dx gives -0.050 dx, so the direct runs use
+// 0.575 dx
+// (+0.002 dx; 0.585 gives -0.008 dx); docs/ibm.md, session 17. Bound 0.05 dx as above. Parameters (R1, tau,
+// retraction).
+class CurvedWallOffsetDirectForcing : public ::testing::TestWithParam<std::array<double, 3>> {};
+
+TEST_P(CurvedWallOffsetDirectForcing, TheRetractionPutsTheWallOnTheSurface) {
+    const double r1 = GetParam()[0], tau = GetParam()[1], retraction = GetParam()[2];
+    const RingResult retracted =
+        circularCouette(tau, r1, r1 + 10.0, 1.0, retraction, true, ForcingScheme::Direct);
+    if (plb::global::mpi().isMainProcessor())
+        std::printf(
+            "[ ring + core, direct forcing ] R1 %.0f, tau %.2f, retracted by %.3f: inner offset %.3f dx "
+            "(fit residual %.1e)\n",
+            r1, tau, retraction, retracted.innerOffset, retracted.residual);
+    EXPECT_LT(retracted.residual, 0.12);
+    EXPECT_NEAR(retracted.innerOffset, 0.0, 0.05);
+}
+
+INSTANTIATE_TEST_SUITE_P(RadiusTauAndRetraction, CurvedWallOffsetDirectForcing,
+                         ::testing::Values(std::array<double, 3>{4.0, 0.56, 0.6},
+                                           std::array<double, 3>{8.0, 0.62, 0.575}));
 
 }  // namespace
 }  // namespace pibm
