@@ -63,7 +63,8 @@ re40="numerics.latticeVelocity=0.1 obstacle.solidCore=true domain.absorbing=2 fl
 # D = 16 with its ring retracted by the offset at tau 0.62 (0.628 dx, docs/ibm.md session 13), Oseen faces.
 re40d16="numerics.resolution=16 obstacle.retraction=0.628 $re40 $oseen"
 # Observed order p from three resolutions of one quantity: Q(D) = Q_inf + a D^-p (any ratios; bisection on
-# p). Arguments: results.txt, the runs' name prefix, the quantity's key in results.txt (C_D or L_w).
+# p). Arguments: results.txt, the runs' name prefix, the quantity's key in results.txt (C_D or L_w). It takes
+# the last three lines of that prefix with a number (results.txt is appended to: use a fresh out-dir).
 fitOrder() {
   python3 - "$@" <<'PY' | tee -a "$out/results.txt"
 import re, sys
@@ -75,7 +76,7 @@ if len(rows) < 3: sys.exit()
 q = (c1 - c2) / (c2 - c3) if c2 != c3 else float("nan")
 g = lambda p: (d1 ** -p - d2 ** -p) / (d2 ** -p - d3 ** -p) - q
 if not q > 0 or g(0.05) * g(6.0) > 0:
-    print("%s %s: no monotone convergence over D = %d, %d, %d" % (prefix, key, d1, d2, d3)); sys.exit()
+    print("%s %s: no order p in 0.05-6 fits D = %d, %d, %d" % (prefix, key, d1, d2, d3)); sys.exit()
 lo, hi = 0.05, 6.0
 for _ in range(80):
     mid = 0.5 * (lo + hi)
@@ -117,7 +118,9 @@ for set in $sets; do
     # Re 40 against the resolution in 16 / 24 / 20 D (session 17): D = 12, 16, 20 and 24 at u = 0.1 to 55 D/U,
     # each ring retracted by the solid-core ring's offset at its tau (0.638, 0.628, 0.62 and 0.585 dx at tau
     # 0.59, 0.62, 0.65 and 0.68; ibmCurvedWallOffsetAtRe40Tests). 460 800 to 1 843 200 cells; about 6, 20, 30
-    # and 70 min on 2 ranks. The wake length and C_D with their observed orders over the three finest.
+    # and 70 min on 2 ranks. The wake length and C_D with their observed orders over the three finest. Under
+    # Guo forcing these runs carry the warm-started ring's growing mode from t = 30-55 on (docs/ibm.md,
+    # session 17), so the t = 55 orders mix its stages; add ibm.forcing=direct with that scheme's retractions.
     re40order)
       run re40order_D12 numerics.resolution=12 obstacle.retraction=0.638 $re40 $oseen $small
       run re40order_D16 $re40d16 $small
@@ -128,7 +131,7 @@ for set in $sets; do
     # Re 40 at D = 16 with the paper's direct forcing (eq. 5) in 16 / 24 / 20 D to t = 80 (session 17): the ring
     # retracted by 0.575 dx, the direct scheme's offset at tau 0.62 (CurvedWallOffsetDirectForcing); plain BGK
     # bulk. The warm-started Guo ring carries a growing mode there (diverged at t = 107; docs/ibm.md). 819 200
-    # cells, 12 800 steps, about 16 min on 2 ranks.
+    # cells, 12 800 steps: 22 min on 2 ranks, shared for its first 8 min (about 16-19 min alone).
     re40direct) run re40direct_D16 numerics.resolution=16 obstacle.retraction=0.575 ibm.forcing=direct $re40 $oseen \
                   $small numerics.endTime=80 ;;
     *) echo "unknown set $set" >&2; exit 2 ;;

@@ -473,7 +473,7 @@ int run(int argc, char** argv) {
     // Measured up to tau 0.62 (docs/ibm.md, session 17): the cored ring under warm-started Guo forcing grows
     // a mode that diverged at t = 61, 81 and 107 D/U at D = 8, 12 and 16 (Re 40); direct forcing did not.
     if (solidCore && ibmParameters.scheme == ForcingScheme::Guo && ibmParameters.warmStart &&
-        1.0 / model.omega < 0.65)
+        1.0 / model.omega < 0.65 - 1e-9)
         context.log().warn(
             "obstacle.solidCore with ibm.forcing = guo and the warm start at tau " +
             std::to_string(1.0 / model.omega).substr(0, 5) +

@@ -139,16 +139,17 @@ pibm_add_test(ibmWallOffsetTests SOURCES wallOffsetTest.cpp LABELS physics)
 pibm_add_test(ibmCurvedWallOffsetTests SOURCES curvedWallOffsetTest.cpp LABELS physics TIMEOUT 1200)
 # Its Re 40 rings run as a second entry (GoogleTest reads GTEST_FILTER), so that ctest can run the two halves
 # side by side (352 s and 312 s in the clean-clone suite of session 13; the D = 24 ring of session 15 adds
-# about 30 s to the second). The halves must report their 4 and 5 tests passed, respectively, so that a
-# renamed suite, which the filter would miss, fails instead of passing empty.
+# about 30 s to the second, session 17's D = 12 and D = 20 rings and its two direct-forcing rings about 30-60 s
+# each). The halves must report their 6 and 7 tests passed, respectively, so that a renamed suite, which the
+# filter would miss, fails instead of passing empty.
 set_tests_properties(ibmCurvedWallOffsetTests PROPERTIES ENVIRONMENT "GTEST_FILTER=-*AtRe40*"
-                     PASS_REGULAR_EXPRESSION "PASSED[^\n]*4 tests")
+                     PASS_REGULAR_EXPRESSION "PASSED[^\n]*6 tests")
 add_test(NAME ibmCurvedWallOffsetAtRe40Tests
          COMMAND ${PIBM_MPIEXEC} ${PIBM_MPIEXEC_FLAGS} ${MPIEXEC_NUMPROC_FLAG} 1
                  $<TARGET_FILE:ibmCurvedWallOffsetTests>
          WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(ibmCurvedWallOffsetAtRe40Tests PROPERTIES ENVIRONMENT "GTEST_FILTER=*AtRe40*"
-                     PASS_REGULAR_EXPRESSION "PASSED[^\n]*5 tests" TIMEOUT 1200 PROCESSORS 1
+                     PASS_REGULAR_EXPRESSION "PASSED[^\n]*7 tests" TIMEOUT 1200 PROCESSORS 1
                      LABELS "physics;np1")
 
 # obstacle.retraction: only for the analytic shapes, and a fraction of the diameter.

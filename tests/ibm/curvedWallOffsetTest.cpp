@@ -193,20 +193,25 @@ namespace {
 // within 0.035 dx of the surface. Bound 0.05 dx: at Re 40 the wake moves by about 11 delta / D for a wall
 // offset delta (a larger body at a larger Re). That is 0.034 D at D = 16, a seventh of the reference band's
 // width (0.25 D), and 0.07 D at D = 8.
-class CurvedWallOffsetSolidCoreAtRe40 : public ::testing::TestWithParam<std::array<double, 3>> {};
-
-TEST_P(CurvedWallOffsetSolidCoreAtRe40, TheRunsRetractionPutsTheWallOnTheSurface) {
-    const double r1 = GetParam()[0], tau = GetParam()[1], retraction = GetParam()[2], gap = 10.0;
-    const RingResult retracted = circularCouette(tau, r1, r1 + gap, 1.0, retraction, true);
+// The cored ring retracted by `retraction` at (R1, tau) under `scheme`: its wall within 0.05 dx of the
+// surface.
+void expectWallOnTheSurface(double r1, double tau, double retraction, ForcingScheme scheme) {
+    const RingResult retracted = circularCouette(tau, r1, r1 + 10.0, 1.0, retraction, true, scheme);
     if (plb::global::mpi().isMainProcessor())
         std::printf(
-            "[ ring + core ] R1 %.0f, tau %.2f, retracted by %.3f: inner offset %.3f dx (fit residual "
-            "%.1e)\n",
-            r1, tau, retraction, retracted.innerOffset, retracted.residual);
+            "[ ring + core, %s forcing ] R1 %.0f, tau %.2f, retracted by %.3f: inner offset %.3f dx (fit "
+            "residual %.1e)\n",
+            toString(scheme).c_str(), r1, tau, retraction, retracted.innerOffset, retracted.residual);
     // Sized for the smallest ring, whose curved flow fits the lattice least well: 0.10 of the wall speed at
     // R1 = 4 (0.043 and 0.038 at R1 = 6 and 8 at u = 0.1, 0.054 at R1 = 8, tau 0.56).
     EXPECT_LT(retracted.residual, 0.12);
     EXPECT_NEAR(retracted.innerOffset, 0.0, 0.05);
+}
+
+class CurvedWallOffsetSolidCoreAtRe40 : public ::testing::TestWithParam<std::array<double, 3>> {};
+
+TEST_P(CurvedWallOffsetSolidCoreAtRe40, TheRunsRetractionPutsTheWallOnTheSurface) {
+    expectWallOnTheSurface(GetParam()[0], GetParam()[1], GetParam()[2], ForcingScheme::Guo);
 }
 
 INSTANTIATE_TEST_SUITE_P(
@@ -219,22 +224,11 @@ INSTANTIATE_TEST_SUITE_P(
 // The paper's direct forcing (eq. 5, ibm.forcing = direct) on the same cored ring. At D = 8, Re 40 (R1 = 4,
 // tau 0.56) the Guo scheme's 0.6 dx gives -0.030 dx (Guo: -0.017 dx; 0.8 and 1.0 dx give -0.211 and -0.419
 // dx). At D = 16, Re 40 (R1 = 8, tau 0.62) the Guo scheme's 0.628 dx gives -0.050 dx, so the direct runs use
-// 0.575 dx
-// (+0.002 dx; 0.585 gives -0.008 dx); docs/ibm.md, session 17. Bound 0.05 dx as above. Parameters (R1, tau,
-// retraction).
+// 0.575 dx (+0.002 dx; 0.585 gives -0.008 dx); docs/ibm.md, session 17. Parameters (R1, tau, retraction).
 class CurvedWallOffsetDirectForcing : public ::testing::TestWithParam<std::array<double, 3>> {};
 
 TEST_P(CurvedWallOffsetDirectForcing, TheRetractionPutsTheWallOnTheSurface) {
-    const double r1 = GetParam()[0], tau = GetParam()[1], retraction = GetParam()[2];
-    const RingResult retracted =
-        circularCouette(tau, r1, r1 + 10.0, 1.0, retraction, true, ForcingScheme::Direct);
-    if (plb::global::mpi().isMainProcessor())
-        std::printf(
-            "[ ring + core, direct forcing ] R1 %.0f, tau %.2f, retracted by %.3f: inner offset %.3f dx "
-            "(fit residual %.1e)\n",
-            r1, tau, retraction, retracted.innerOffset, retracted.residual);
-    EXPECT_LT(retracted.residual, 0.12);
-    EXPECT_NEAR(retracted.innerOffset, 0.0, 0.05);
+    expectWallOnTheSurface(GetParam()[0], GetParam()[1], GetParam()[2], ForcingScheme::Direct);
 }
 
 INSTANTIATE_TEST_SUITE_P(RadiusTauAndRetraction, CurvedWallOffsetDirectForcing,
