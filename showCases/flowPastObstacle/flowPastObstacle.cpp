@@ -471,7 +471,8 @@ int run(int argc, char** argv) {
     if (blockage > 0.05 + 1e-12)
         context.log().warn("blockage " + std::to_string(100.0 * blockage) + " % (> 5 %) raises the drag");
     // Measured up to tau 0.62 (docs/ibm.md, session 17): the cored ring under warm-started Guo forcing grows
-    // a mode that diverged at t = 61, 81 and 107 D/U at D = 8, 12 and 16 (Re 40); direct forcing did not.
+    // a mode that diverged at t = 61, 81 and 107 D/U at D = 8, 12 and 16 (Re 40); direct forcing showed no
+    // divergence to t = 130 (D = 8) and 80 (D = 16). The bound leaves tau 0.65 (D = 20 at Re 40) out.
     if (solidCore && ibmParameters.scheme == ForcingScheme::Guo && ibmParameters.warmStart &&
         1.0 / model.omega < 0.65 - 1e-9)
         context.log().warn(
