@@ -118,9 +118,9 @@ for set in $sets; do
     # Re 40 against the resolution in 16 / 24 / 20 D (session 17): D = 12, 16, 20 and 24 at u = 0.1 to 55 D/U,
     # each ring retracted by the solid-core ring's offset at its tau (0.638, 0.628, 0.62 and 0.585 dx at tau
     # 0.59, 0.62, 0.65 and 0.68; ibmCurvedWallOffsetAtRe40Tests). 460 800 to 1 843 200 cells; about 6, 20, 30
-    # and 70 min on 2 ranks. The wake length and C_D with their observed orders over the three finest. Under
-    # Guo forcing these runs carry the warm-started ring's growing mode from t = 30-55 on (docs/ibm.md,
-    # session 17), so the t = 55 orders mix its stages; add ibm.forcing=direct with that scheme's retractions.
+    # and 70 min on 2 ranks. The wake length and C_D with their observed orders over the three finest. Before
+    # session 18 the Guo runs carried a growing mode from t = 30-55 on (the force was handed to Palabos as a
+    # force density, where it reads an acceleration; docs/ibm.md, sessions 17-18).
     re40order)
       run re40order_D12 numerics.resolution=12 obstacle.retraction=0.638 $re40 $oseen $small
       run re40order_D16 $re40d16 $small
@@ -130,7 +130,7 @@ for set in $sets; do
       fitOrder "$out/results.txt" re40order C_D ;;
     # Re 40 at D = 16 with the paper's direct forcing (eq. 5) in 16 / 24 / 20 D to t = 80 (session 17): the ring
     # retracted by 0.575 dx, the direct scheme's offset at tau 0.62 (CurvedWallOffsetDirectForcing); plain BGK
-    # bulk. The warm-started Guo ring carries a growing mode there (diverged at t = 107; docs/ibm.md). 819 200
+    # bulk. (Before session 18 the Guo ring grew a mode here and diverged at t = 107; docs/ibm.md.) 819 200
     # cells, 12 800 steps: 22 min on 2 ranks, shared for its first 8 min (about 16-19 min alone).
     re40direct) run re40direct_D16 numerics.resolution=16 obstacle.retraction=0.575 ibm.forcing=direct $re40 $oseen \
                   $small numerics.endTime=80 ;;

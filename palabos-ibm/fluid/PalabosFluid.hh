@@ -607,7 +607,12 @@ FluidHealth PalabosFluid<Descriptor>::health() {
 
 template <template <typename U> class Descriptor>
 std::vector<Vec3> PalabosFluid<Descriptor>::velocities(const plb::Box3D& box) {
-    plb::MultiTensorField3D<double, 3> velocity(lattice_);
+    // A field on the box only (the blocks it meets, cropped), as Palabos' own computeVelocity(lattice, box)
+    // builds it: a field over the whole lattice would cost an allocation of the domain at every call.
+    plb::MultiTensorField3D<double, 3> velocity(
+        plb::intersect(lattice_.getMultiBlockManagement(), box, true),
+        lattice_.getBlockCommunicator().clone(), lattice_.getCombinedStatistics().clone(),
+        plb::defaultMultiBlockPolicy3D().getMultiTensorAccess<double, 3>());
     plb::computeVelocity(lattice_, velocity, box);
     const auto& management = velocity.getMultiBlockManagement();
     std::vector<double> flat(3 * static_cast<std::size_t>(box.nCells()), 0.0);

@@ -13,8 +13,9 @@
 //            after l = 5 on the plate test. Both converge to the same g (the solution of I S g = e).
 //   l times:  G = S[g];  u = u' + c G / rho;  g += rho (U_k - I[u]) / c
 //   G = S[g] enters the populations:
-//     Guo    (default) G is the external force of the next Guo-forced collision. Palabos' velocity of
-//            a Guo cell is (sum f c + F/2) / rho, so the velocity gain is c = 1/2;
+//     Guo    (default) G / rho is the external force of the next Guo-forced collision: Palabos reads
+//            that force as an acceleration (a Guo cell's velocity is sum f c / rho + F / 2), so the
+//            velocity is u' + G / (2 rho) at any density and the velocity gain is c = 1/2;
 //     direct f_a += 3 w_a c_a . G right away (eq. 5 of the paper, dx = dt = 1): gain c = 1.
 #pragma once
 

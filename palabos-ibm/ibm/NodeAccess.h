@@ -33,7 +33,17 @@ public:
         for (int c = 0; c < 3; ++c) u[c] = j[c] / rho;
     }
 
-    // The force density of the next (Guo-forced) collision.
+    // The density of the populations alone.
+    double density(plb::plint x, plb::plint y, plb::plint z) const {
+        const plb::Cell<double, Descriptor>& cell = lattice_.get(x - origin_.x, y - origin_.y, z - origin_.z);
+        double rhoBar = 0.0;
+        plb::Array<double, 3> j;
+        cell.getDynamics().computeRhoBarJ(cell, rhoBar, j);
+        return Descriptor<double>::fullRho(rhoBar);
+    }
+
+    // The external force of the next (Guo-forced) collision. Palabos reads it as an acceleration (force
+    // per unit mass): the cell's velocity is sum f c / rho + F / 2.
     void setForce(plb::plint x, plb::plint y, plb::plint z, const Vec3& force) {
         static_assert(hasExternalForce, "setForce needs a forced descriptor");
         plb::Cell<double, Descriptor>& cell = lattice_.get(x - origin_.x, y - origin_.y, z - origin_.z);

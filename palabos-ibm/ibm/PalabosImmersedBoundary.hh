@@ -18,7 +18,8 @@ public:
         NodeAccess<Descriptor> nodes(dynamic_cast<plb::BlockLattice3D<double, Descriptor>&>(*blocks[0]));
         auto& velocity = dynamic_cast<plb::TensorField3D<double, 3>&>(*blocks[1]);
         auto& density = dynamic_cast<plb::ScalarField3D<double>&>(*blocks[2]);
-        const plb::Dot3D l = blocks[0]->getLocation(), ov = velocity.getLocation(), od = density.getLocation();
+        const plb::Dot3D l = blocks[0]->getLocation(), ov = velocity.getLocation(),
+                         od = density.getLocation();
         for (plb::plint x = domain.x0 + l.x; x <= domain.x1 + l.x; ++x)
             for (plb::plint y = domain.y0 + l.y; y <= domain.y1 + l.y; ++y)
                 for (plb::plint z = domain.z0 + l.z; z <= domain.z1 + l.z; ++z) {
@@ -42,7 +43,8 @@ public:
 template <template <typename U> class Descriptor>
 class EulerianForceFunctional final : public plb::BoxProcessingFunctional3D {
 public:
-    EulerianForceFunctional(ForcingScheme scheme, const Vec3& bodyForce) : scheme_(scheme), bodyForce_(bodyForce) {}
+    EulerianForceFunctional(ForcingScheme scheme, const Vec3& bodyForce)
+        : scheme_(scheme), bodyForce_(bodyForce) {}
     void processGenericBlocks(plb::Box3D domain, std::vector<plb::AtomicBlock3D*> blocks) override {
         NodeAccess<Descriptor> nodes(dynamic_cast<plb::BlockLattice3D<double, Descriptor>&>(*blocks[0]));
         const auto& force = dynamic_cast<const plb::TensorField3D<double, 3>&>(*blocks[1]);
@@ -53,11 +55,19 @@ public:
                     const auto& g = force.get(x - of.x, y - of.y, z - of.z);
                     if constexpr (NodeAccess<Descriptor>::hasExternalForce) {
                         if (scheme_ == ForcingScheme::Guo) {
-                            nodes.setForce(x, y, z, {bodyForce_[0] + g[0], bodyForce_[1] + g[1], bodyForce_[2] + g[2]});
+                            // G is a force density; Palabos' external force is an acceleration (its Guo
+                            // velocity is sum f c / rho + F / 2). F = G / rho gives the velocity
+                            // u' + G / (2 rho) that the forcing iterations solved for, at every density.
+                            const bool none = g[0] == 0.0 && g[1] == 0.0 && g[2] == 0.0;
+                            const double invRho = none ? 0.0 : 1.0 / nodes.density(x, y, z);
+                            nodes.setForce(x, y, z,
+                                           {bodyForce_[0] + g[0] * invRho, bodyForce_[1] + g[1] * invRho,
+                                            bodyForce_[2] + g[2] * invRho});
                             continue;
                         }
                     }
-                    if (g[0] != 0.0 || g[1] != 0.0 || g[2] != 0.0) nodes.addMomentum(x, y, z, {g[0], g[1], g[2]});
+                    if (g[0] != 0.0 || g[1] != 0.0 || g[2] != 0.0)
+                        nodes.addMomentum(x, y, z, {g[0], g[1], g[2]});
                 }
     }
     EulerianForceFunctional* clone() const override { return new EulerianForceFunctional(*this); }

@@ -470,16 +470,6 @@ int run(int argc, char** argv) {
             "lateral outflow at zero again; set domain.absorbingMemory (5 D/U) to leave it free");
     if (blockage > 0.05 + 1e-12)
         context.log().warn("blockage " + std::to_string(100.0 * blockage) + " % (> 5 %) raises the drag");
-    // Measured up to tau 0.62 (docs/ibm.md, session 17): the cored ring under warm-started Guo forcing grows
-    // a mode that diverged at t = 61, 81 and 107 D/U at D = 8, 12 and 16 (Re 40); direct forcing showed no
-    // divergence to t = 130 (D = 8) and 80 (D = 16). The bound leaves tau 0.65 (D = 20 at Re 40) out.
-    if (solidCore && ibmParameters.scheme == ForcingScheme::Guo && ibmParameters.warmStart &&
-        1.0 / model.omega < 0.65 - 1e-9)
-        context.log().warn(
-            "obstacle.solidCore with ibm.forcing = guo and the warm start at tau " +
-            std::to_string(1.0 / model.omega).substr(0, 5) +
-            ": a slowly growing mode inside the body diverged after 60-110 D/U at Re 40 (docs/ibm.md, "
-            "session 17); for long steady runs use ibm.forcing=direct");
     context.recordUnits(units);
 
     std::unique_ptr<Fluid> fluid = makeFluid(model, nx, ny, nz);
@@ -573,10 +563,13 @@ int run(int argc, char** argv) {
         const auto zc = static_cast<plb::plint>(nz / 2);
         const auto y0 = static_cast<plb::plint>(std::floor(center[1])),
                    y1 = static_cast<plb::plint>(std::ceil(center[1]));
-        std::vector<Vec3> line = fluid->velocities(plb::Box3D(0, nx - 1, y0, y0, zc, zc));
-        const std::vector<Vec3> other = fluid->velocities(plb::Box3D(0, nx - 1, y1, y1, zc, zc));
-        for (std::size_t i = 0; i < line.size(); ++i)
-            for (int a = 0; a < 3; ++a) line[i][a] = 0.5 * (line[i][a] + other[i][a]);
+        // One collective call over both rows (x fastest: row y0, then row y1 when it differs).
+        const std::vector<Vec3> rows = fluid->velocities(plb::Box3D(0, nx - 1, y0, y1, zc, zc));
+        const auto length = static_cast<std::size_t>(nx);
+        std::vector<Vec3> line(rows.begin(), rows.begin() + static_cast<std::ptrdiff_t>(length));
+        const std::size_t second = rows.size() > length ? length : 0;
+        for (std::size_t i = 0; i < length; ++i)
+            for (int a = 0; a < 3; ++a) line[i][a] = 0.5 * (rows[i][a] + rows[second + i][a]);
         return line;
     };
     // The recirculation bubble behind the surface on that line (WakeLength.h), in D: 0 when no node is

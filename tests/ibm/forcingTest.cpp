@@ -18,6 +18,7 @@
 #include <tuple>
 
 #include "palabos-ibm/fluid/Fluid.h"
+#include "palabos-ibm/ibm/DeltaKernel.h"
 #include "palabos-ibm/ibm/ImmersedBoundary.h"
 #include "palabos-ibm/rigid/RigidBody.h"
 
@@ -112,6 +113,63 @@ INSTANTIATE_TEST_SUITE_P(Models, ForcingVariants,
                          ::testing::Combine(::testing::Values(LatticeKind::D3Q19, LatticeKind::D3Q27),
                                             ::testing::Bool(),
                                             ::testing::Values(ForcingScheme::Guo, ForcingScheme::Direct)));
+
+// The velocity that Palabos' Guo-forced collision uses, sum f c / rho + F / 2 (its external force F is an
+// acceleration: basicDynamics/externalForceDynamics.hh, ExternalForceDynamics::computeVelocity), must be
+// the velocity the forcing iterations solved for, u' + G / (2 rho) with G a force density (Guo, Zheng &
+// Shi 2002, Phys. Rev. E 65, 046308, eq. 12). A fluid at density 1.3 tells the two apart: handing Palabos
+// G itself gives u' + G / 2, an excess of (1 - 1 / rho) G / 2 = 0.115 G at every forced node (measured
+// so: slip 3.98e-3 U of Palabos' velocity against the model's 2.41e-3 U). With G / rho the two slips,
+// Palabos' own velocity interpolated at the markers with the same kernel and the forcing's model, agree
+// to round-off (2.159e-3 U on 1 and 2 ranks), below the 1 % acceptance.
+TEST(Forcing, GuoVelocityHoldsAtAnyDensity) {
+    constexpr double rho0 = 1.3;
+    FluidModel model;
+    model.lattice = LatticeKind::D3Q19;
+    model.omega = 1.0 / 0.6;
+    model.forced = true;
+    auto fluid = makeFluid(model, 32, 24, 24);
+    fluid->setBoundaries(DomainBoundaries{});  // periodic
+    fluid->initialize(rho0, {U, 0.0, 0.0});
+    IbmParameters p;  // Guo, l = 5, warm start, Peskin 4-point
+    auto ib = makeImmersedBoundary(*fluid, p);
+    const std::vector<RigidBody> bodies{
+        RigidBody("plate", plateSurface({0.0, 8.0, 0.0}, {0.0, 0.0, 8.0}, 1.0), {10.3, 11.7, 12.2}, {})};
+    const std::vector<Marker> markers = markersAt(bodies, 0.0);
+    ib->setMarkers(markers);
+    for (int s = 0; s < 50; ++s) {
+        fluid->collideAndStream();
+        ib->applyForcing();
+    }
+    const double modelSlip = ib->measureSlip(U);
+    // Palabos' velocity on a box that holds every marker's support (x 8..12, y 5..18, z 6..19).
+    const plb::Box3D box(6, 14, 3, 20, 4, 21);
+    const std::vector<Vec3> u = fluid->velocities(box);
+    const DeltaKernel kernel(KernelKind::Peskin4);
+    double slip = 0.0;
+    for (const Marker& m : markers) {
+        Vec3 v{0.0, 0.0, 0.0};
+        for (plb::plint z = box.z0; z <= box.z1; ++z)
+            for (plb::plint y = box.y0; y <= box.y1; ++y)
+                for (plb::plint x = box.x0; x <= box.x1; ++x) {
+                    const double phi = kernel(static_cast<double>(x) - m.position[0]) *
+                                       kernel(static_cast<double>(y) - m.position[1]) *
+                                       kernel(static_cast<double>(z) - m.position[2]);
+                    const auto i = static_cast<std::size_t>(
+                        ((z - box.z0) * box.getNy() + (y - box.y0)) * box.getNx() + (x - box.x0));
+                    for (int c = 0; c < 3; ++c) v[c] += phi * u[i][c];
+                }
+        slip += std::sqrt((m.velocity[0] - v[0]) * (m.velocity[0] - v[0]) +
+                          (m.velocity[1] - v[1]) * (m.velocity[1] - v[1]) +
+                          (m.velocity[2] - v[2]) * (m.velocity[2] - v[2]));
+    }
+    slip /= static_cast<double>(markers.size()) * U;
+    if (plb::global::mpi().isMainProcessor())
+        std::printf("[ slip ] Guo at rho %.1f: Palabos' velocity %.3e U, the forcing's model %.3e U\n", rho0,
+                    slip, modelSlip);
+    EXPECT_LT(slip, 0.01);
+    EXPECT_NEAR(slip, modelSlip, 1e-9);
+}
 
 TEST(Forcing, GuoNeedsAForcedFluid) {
     FluidModel model;
