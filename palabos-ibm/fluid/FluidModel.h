@@ -18,7 +18,9 @@ struct FluidModel {
     // Guo-forced dynamics on a Forced descriptor: only when something applies a body force
     // (gravity, an immersed boundary). Otherwise the plain descriptor and dynamics, which are faster.
     bool forced = false;
-    std::array<double, 3> bodyForce{0.0, 0.0, 0.0};  // constant force density (lattice units), if forced
+    // A constant acceleration (lattice units), if forced: Palabos' Guo dynamics read their external force
+    // per unit mass (the cell velocity is sum f c / rho + F / 2), so at rho = 1 it is the force density too.
+    std::array<double, 3> bodyForce{0.0, 0.0, 0.0};
     // Blocks along x, y, z of the lattice's regular decomposition, one per MPI rank (their product is the
     // number of ranks); {0, 0, 0}: Palabos' default split. The answer does not depend on it.
     std::array<int, 3> blocks{0, 0, 0};

@@ -15,7 +15,9 @@
 //   G = S[g] enters the populations:
 //     Guo    (default) G / rho is the external force of the next Guo-forced collision: Palabos reads
 //            that force as an acceleration (a Guo cell's velocity is sum f c / rho + F / 2), so the
-//            velocity is u' + G / (2 rho) at any density and the velocity gain is c = 1/2;
+//            velocity is u' + G / (2 rho) at any density and the velocity gain is c = 1/2. The momentum
+//            a step adds is omega G / 2 + (1 - omega / 2) G / rho (Palabos' source term takes F, Guo's
+//            takes G): G at rho = 1, short by (1 - omega / 2)(1 - 1 / rho) G elsewhere;
 //     direct f_a += 3 w_a c_a . G right away (eq. 5 of the paper, dx = dt = 1): gain c = 1.
 #pragma once
 

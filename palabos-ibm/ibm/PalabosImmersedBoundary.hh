@@ -39,7 +39,7 @@ public:
     }
 };
 
-// blocks: lattice, G. Guo: the external force becomes bodyForce + G; direct: eq. (5).
+// blocks: lattice, G. Guo: the external force (an acceleration) becomes bodyForce + G / rho; direct: eq. (5).
 template <template <typename U> class Descriptor>
 class EulerianForceFunctional final : public plb::BoxProcessingFunctional3D {
 public:
@@ -57,9 +57,13 @@ public:
                         if (scheme_ == ForcingScheme::Guo) {
                             // G is a force density; Palabos' external force is an acceleration (its Guo
                             // velocity is sum f c / rho + F / 2). F = G / rho gives the velocity
-                            // u' + G / (2 rho) that the forcing iterations solved for, at every density.
+                            // u' + G / (2 rho) that the forcing iterations solved for, at every density
+                            // (the same guard on rho as InterpolateVelocity). The momentum the collision
+                            // adds is omega G / 2 + (1 - omega / 2) G / rho: G only at rho = 1, as
+                            // Palabos' source term takes F where Guo's scheme takes the force density.
                             const bool none = g[0] == 0.0 && g[1] == 0.0 && g[2] == 0.0;
-                            const double invRho = none ? 0.0 : 1.0 / nodes.density(x, y, z);
+                            const double rho = none ? 1.0 : nodes.density(x, y, z);
+                            const double invRho = none ? 0.0 : 1.0 / (rho > 0.0 ? rho : 1.0);
                             nodes.setForce(x, y, z,
                                            {bodyForce_[0] + g[0] * invRho, bodyForce_[1] + g[1] * invRho,
                                             bodyForce_[2] + g[2] * invRho});

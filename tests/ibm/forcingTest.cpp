@@ -11,7 +11,8 @@
 //    Guo + Smagorinsky: Palabos 1.5's GuoExternalForceSmagorinskyBGKdynamics builds its equilibrium from
 //    the unshifted momentum (smagorinskyDynamics.hh, collide), so the half-force velocity model of the
 //    forcing does not hold there (cold start 3.9 %); use the direct scheme with LES.
-//  - the same holds for BGK and Smagorinsky, D3Q19 and D3Q27, Guo and direct (eq. 5 of the paper) forcing.
+//  - the same holds for BGK and Smagorinsky, D3Q19 and D3Q27, Guo and direct (eq. 5 of the paper) forcing;
+//  - Guo at density 1.3: the velocity Palabos' collision uses is the one the forcing solved for.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -121,7 +122,9 @@ INSTANTIATE_TEST_SUITE_P(Models, ForcingVariants,
 // G itself gives u' + G / 2, an excess of (1 - 1 / rho) G / 2 = 0.115 G at every forced node (measured
 // so: slip 3.98e-3 U of Palabos' velocity against the model's 2.41e-3 U). With G / rho the two slips,
 // Palabos' own velocity interpolated at the markers with the same kernel and the forcing's model, agree
-// to round-off (2.159e-3 U on 1 and 2 ranks), below the 1 % acceptance.
+// to round-off (2.159e-3 U on 1 and 2 ranks), below the 1 % acceptance. This checks the hand-over to
+// Palabos (the velocity of the next collision), not the momentum that collision adds, which is G only at
+// rho = 1 (ImmersedBoundary.h).
 TEST(Forcing, GuoVelocityHoldsAtAnyDensity) {
     constexpr double rho0 = 1.3;
     FluidModel model;
@@ -142,7 +145,7 @@ TEST(Forcing, GuoVelocityHoldsAtAnyDensity) {
         ib->applyForcing();
     }
     const double modelSlip = ib->measureSlip(U);
-    // Palabos' velocity on a box that holds every marker's support (x 8..12, y 5..18, z 6..19).
+    // Palabos' velocity on a box that holds every marker's support (x 9..12, y 7..17, z 7..17).
     const plb::Box3D box(6, 14, 3, 20, 4, 21);
     const std::vector<Vec3> u = fluid->velocities(box);
     const DeltaKernel kernel(KernelKind::Peskin4);
