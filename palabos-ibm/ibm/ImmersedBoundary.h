@@ -76,7 +76,9 @@ public:
 protected:
     ImmersedBoundary(const plb::MultiBlock3D& lattice, IbmParameters parameters);
     virtual void computeFluidVelocity() = 0;  // u', rho over field().supportBox()
-    virtual void applyEulerianForce() = 0;    // G into the populations over field().clearingBox()
+    // G into the populations over field().clearingBox(); Guo divides G by the rho computeFluidVelocity stored
+    // this step (G != 0 only in supportBox()).
+    virtual void applyEulerianForce() = 0;
 
 private:
     IbmParameters parameters_;

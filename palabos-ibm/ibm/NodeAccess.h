@@ -15,6 +15,7 @@ template <template <typename U> class Descriptor>
 class NodeAccess {
 public:
     using Lattice = plb::BlockLattice3D<double, Descriptor>;
+    using Cell = plb::Cell<double, Descriptor>;
     static constexpr bool hasExternalForce = Descriptor<double>::ExternalField::sizeOfForce > 0;
 
     explicit NodeAccess(Lattice& lattice) : lattice_(lattice), origin_(lattice.getLocation()) {}
@@ -25,28 +26,19 @@ public:
     // Density and velocity from the populations alone: without the force the next Guo collision adds
     // (Palabos' computeVelocity on Guo dynamics would add F/2). Boundary dynamics report their own.
     void densityAndVelocity(plb::plint x, plb::plint y, plb::plint z, double& rho, Vec3& u) const {
-        const plb::Cell<double, Descriptor>& cell = lattice_.get(x - origin_.x, y - origin_.y, z - origin_.z);
         double rhoBar = 0.0;
         plb::Array<double, 3> j;
+        const Cell& cell = cellAt(x, y, z);
         cell.getDynamics().computeRhoBarJ(cell, rhoBar, j);
         rho = Descriptor<double>::fullRho(rhoBar);
         for (int c = 0; c < 3; ++c) u[c] = j[c] / rho;
-    }
-
-    // The density of the populations alone.
-    double density(plb::plint x, plb::plint y, plb::plint z) const {
-        const plb::Cell<double, Descriptor>& cell = lattice_.get(x - origin_.x, y - origin_.y, z - origin_.z);
-        double rhoBar = 0.0;
-        plb::Array<double, 3> j;
-        cell.getDynamics().computeRhoBarJ(cell, rhoBar, j);
-        return Descriptor<double>::fullRho(rhoBar);
     }
 
     // The external force of the next (Guo-forced) collision. Palabos reads it as an acceleration (force
     // per unit mass): the cell's velocity is sum f c / rho + F / 2.
     void setForce(plb::plint x, plb::plint y, plb::plint z, const Vec3& force) {
         static_assert(hasExternalForce, "setForce needs a forced descriptor");
-        plb::Cell<double, Descriptor>& cell = lattice_.get(x - origin_.x, y - origin_.y, z - origin_.z);
+        Cell& cell = cellAt(x, y, z);
         double* f = cell.getExternal(Descriptor<double>::ExternalField::forceBeginsAt);
         for (int c = 0; c < 3; ++c) f[c] = force[c];
     }
@@ -54,7 +46,7 @@ public:
     // Adds the momentum g dt to the node at once: f_a += 3 w_a c_a . g (eq. 5 of the paper).
     void addMomentum(plb::plint x, plb::plint y, plb::plint z, const Vec3& g) {
         using D = Descriptor<double>;
-        plb::Cell<double, Descriptor>& cell = lattice_.get(x - origin_.x, y - origin_.y, z - origin_.z);
+        Cell& cell = cellAt(x, y, z);
         for (plb::plint a = 0; a < D::q; ++a) {
             const double cg = D::c[a][0] * g[0] + D::c[a][1] * g[1] + D::c[a][2] * g[2];
             cell[a] += D::invCs2 * D::t[a] * cg;
@@ -65,7 +57,7 @@ public:
     // momentum this took from the node: sum f c (without the next collision's force) minus rho u.
     Vec3 resetToEquilibrium(plb::plint x, plb::plint y, plb::plint z, const Vec3& u) {
         using D = Descriptor<double>;
-        plb::Cell<double, Descriptor>& cell = lattice_.get(x - origin_.x, y - origin_.y, z - origin_.z);
+        Cell& cell = cellAt(x, y, z);
         double rhoBar = 0.0;
         plb::Array<double, 3> j;
         cell.getDynamics().computeRhoBarJ(cell, rhoBar, j);
@@ -77,6 +69,13 @@ public:
     }
 
 private:
+    Cell& cellAt(plb::plint x, plb::plint y, plb::plint z) {
+        return lattice_.get(x - origin_.x, y - origin_.y, z - origin_.z);
+    }
+    const Cell& cellAt(plb::plint x, plb::plint y, plb::plint z) const {
+        return lattice_.get(x - origin_.x, y - origin_.y, z - origin_.z);
+    }
+
     Lattice& lattice_;
     plb::Dot3D origin_;
 };

@@ -39,7 +39,9 @@ public:
     }
 };
 
-// blocks: lattice, G. Guo: the external force (an acceleration) becomes bodyForce + G / rho; direct: eq. (5).
+// blocks: lattice, G, rho. Guo: the external force (an acceleration) becomes bodyForce + G / rho, with rho
+// the density FluidVelocityFunctional stored for this step (only spread and interpolate run in between, and
+// they leave the populations alone); direct: eq. (5).
 template <template <typename U> class Descriptor>
 class EulerianForceFunctional final : public plb::BoxProcessingFunctional3D {
 public:
@@ -48,7 +50,8 @@ public:
     void processGenericBlocks(plb::Box3D domain, std::vector<plb::AtomicBlock3D*> blocks) override {
         NodeAccess<Descriptor> nodes(dynamic_cast<plb::BlockLattice3D<double, Descriptor>&>(*blocks[0]));
         const auto& force = dynamic_cast<const plb::TensorField3D<double, 3>&>(*blocks[1]);
-        const plb::Dot3D l = blocks[0]->getLocation(), of = force.getLocation();
+        const auto& density = dynamic_cast<const plb::ScalarField3D<double>&>(*blocks[2]);
+        const plb::Dot3D l = blocks[0]->getLocation(), of = force.getLocation(), od = density.getLocation();
         for (plb::plint x = domain.x0 + l.x; x <= domain.x1 + l.x; ++x)
             for (plb::plint y = domain.y0 + l.y; y <= domain.y1 + l.y; ++y)
                 for (plb::plint z = domain.z0 + l.z; z <= domain.z1 + l.z; ++z) {
@@ -58,11 +61,14 @@ public:
                             // G is a force density; Palabos' external force is an acceleration (its Guo
                             // velocity is sum f c / rho + F / 2). F = G / rho gives the velocity
                             // u' + G / (2 rho) that the forcing iterations solved for, at every density
-                            // (the same guard on rho as InterpolateVelocity). The momentum the collision
-                            // adds is omega G / 2 + (1 - omega / 2) G / rho: G only at rho = 1, as
-                            // Palabos' source term takes F where Guo's scheme takes the force density.
+                            // (the same guard on rho as InterpolateVelocity). G is non-zero only inside
+                            // supportBox() (the last spread rebuilt it over clearingBox()), where rho is
+                            // this step's; elsewhere the stored rho may be stale and is not read. The
+                            // momentum the collision adds is omega G / 2 + (1 - omega / 2) G / rho: G only
+                            // at rho = 1, as Palabos' source term takes F where Guo's scheme takes the
+                            // force density.
                             const bool none = g[0] == 0.0 && g[1] == 0.0 && g[2] == 0.0;
-                            const double rho = none ? 1.0 : nodes.density(x, y, z);
+                            const double rho = none ? 1.0 : density.get(x - od.x, y - od.y, z - od.z);
                             const double invRho = none ? 0.0 : 1.0 / (rho > 0.0 ? rho : 1.0);
                             nodes.setForce(x, y, z,
                                            {bodyForce_[0] + g[0] * invRho, bodyForce_[1] + g[1] * invRho,
@@ -78,6 +84,7 @@ public:
     void getTypeOfModification(std::vector<plb::modif::ModifT>& modified) const override {
         modified[0] = plb::modif::staticVariables;  // the envelopes collide too: they need the force
         modified[1] = plb::modif::nothing;
+        modified[2] = plb::modif::nothing;
     }
 
 private:
@@ -108,7 +115,8 @@ template <template <typename U> class Descriptor>
 void PalabosImmersedBoundary<Descriptor>::applyEulerianForce() {
     plb::applyProcessingFunctional(
         new detail::EulerianForceFunctional<Descriptor>(parameters().scheme, fluid_.model().bodyForce),
-        field().clearingBox(), std::vector<plb::MultiBlock3D*>{&fluid_.lattice(), &field().force()});
+        field().clearingBox(),
+        std::vector<plb::MultiBlock3D*>{&fluid_.lattice(), &field().force(), &field().density()});
 }
 
 }  // namespace pibm
