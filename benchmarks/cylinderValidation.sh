@@ -18,7 +18,8 @@
 # The re20oseen / re40oseen sets (not in the default SETS) run the same in the wide domain with the body's own
 # far field on the faces (domain.farField=oseen, layers toward a 5 D/U mean) for 55 D/U: session 11 measured
 # it at D = 8 to lower C_D by a further 2.4 % there (docs/ibm.md). re20oseen at D = 16 (session 12):
-# C_D 2.061, L_w 0.931 D, both inside the bands; re40oseen (session 12, run in two legs): C_D 1.564 (inside),
+# C_D 2.061, L_w 0.931 D, both inside the bands (rerun with the session-18 Guo fix in session 19: C_D 2.037,
+# L_w 0.931 D, 100 min on 2 ranks); re40oseen (session 12, run in two legs): C_D 1.564 (inside),
 # L_w 2.378 D (1.2 % above its band). Each takes about 90-100 min on 2 ranks.
 # The re100oseen set is session 11's Re = 100 run: Oseen faces in 16 / 24 / 20 D (819 200 cells), 60 D/U,
 # St 0.162 and C_D 1.392 (docs/ibm.md); 76 min on one rank beside two other runs.
