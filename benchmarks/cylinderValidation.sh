@@ -23,8 +23,8 @@
 # L_w 2.378 D (1.2 % above its band). Each takes about 90-100 min on 2 ranks.
 # The re100oseen set is session 11's Re = 100 run: Oseen faces in 16 / 24 / 20 D (819 200 cells), 60 D/U,
 # St 0.162 and C_D 1.392 (docs/ibm.md); 76 min on one rank beside two other runs. With the session-18 Guo fix
-# (session 18): St 0.162, C_D 1.376. Its 90 D/U version, re100oseenLong (session 20): St 0.160 and C_D 1.355
-# over t = 60-90.
+# (session 18): St 0.162, C_D 1.376. Its 90 D/U version, re100oseenLong (session 20): St 0.160 and C_D 1.359
+# over t = 45-90 (summary.json), 1.355 over t = 60-90 (from forces.csv; docs/ibm.md).
 # The order set keeps session 5's plain markers in the default domain (8 / 16 / 20 D).
 # Far-field velocity faces, span 4 cells (periodic).
 # Prints one line per run and writes <out-dir>/results.txt.
@@ -95,8 +95,8 @@ for set in $sets; do
     re100) run re100_D16 $method $wide flow.Re=100 numerics.endTime=60 flow.perturbation=0.5 ;;
     re20oseen) run re20oseen_D16 $method $wide $oseen flow.Re=20 numerics.endTime=55 numerics.settledFrom=0.9 ;;
     re100oseen) run re100oseen_D16 $method $oseen $small flow.Re=100 numerics.endTime=60 flow.perturbation=0.5 ;;
-    # The same to 90 D/U (session 20), so that the mean C_D is taken over t = 30-90 instead of 30-60: 14 400
-    # steps, about 65-75 min on 2 ranks.
+    # The same to 90 D/U (session 20): 14 400 steps, 24 min on 2 ranks at 8.3 million cell updates per second.
+    # Its summary.json (and results.txt) average over the last half, t = 45-90: C_D 1.359, St 0.160.
     re100oseenLong) run re100oseenLong_D16 $method $oseen $small flow.Re=100 numerics.endTime=90 flow.perturbation=0.5 ;;
     re40oseen) run re40oseen_D16 $method $wide $oseen flow.Re=40 numerics.endTime=55 numerics.settledFrom=0.9 ;;
     # Re 40 at half the lattice Mach number (u = 0.05, tau 0.56), the ring retracted by its offset at that tau
@@ -141,7 +141,7 @@ for set in $sets; do
     re40direct) run re40direct_D16 numerics.resolution=16 obstacle.retraction=0.575 ibm.forcing=direct $re40 $oseen \
                   $small numerics.endTime=80 ;;
     # The same in the widest domain, 32 / 40 / 40 D (session 20; blockage 2.5 %): 2 949 120 cells, 12 800 steps,
-    # about 75-80 min on 2 ranks at 8.5 million cell updates per second.
+    # 56 min on 2 ranks at 11.1 million cell updates per second (session 20).
     re40directWide) run re40directWide_D16 numerics.resolution=16 obstacle.retraction=0.575 ibm.forcing=direct $re40 \
                       $oseen $wideLong numerics.endTime=80 ;;
     *) echo "unknown set $set" >&2; exit 2 ;;
