@@ -65,6 +65,8 @@ wideLong="domain.upstream=32 domain.downstream=40 domain.width=40"
 re40="numerics.latticeVelocity=0.1 obstacle.solidCore=true domain.absorbing=2 flow.Re=40 numerics.endTime=55 numerics.settledFrom=0.9"
 # D = 16 with its ring retracted by the offset at tau 0.62 (0.628 dx, docs/ibm.md session 13), Oseen faces.
 re40d16="numerics.resolution=16 obstacle.retraction=0.628 $re40 $oseen"
+# D = 16 with direct forcing, its ring retracted by the direct scheme's offset at tau 0.62 (0.575 dx, session 17), to t = 80.
+re40directD16="numerics.resolution=16 obstacle.retraction=0.575 ibm.forcing=direct $re40 $oseen numerics.endTime=80"
 # Observed order p from three resolutions of one quantity: Q(D) = Q_inf + a D^-p (any ratios; bisection on
 # p). Arguments: results.txt, the runs' name prefix, the quantity's key in results.txt (C_D or L_w). It takes
 # the last three lines of that prefix with a number (results.txt is appended to: use a fresh out-dir).
@@ -138,12 +140,10 @@ for set in $sets; do
     # retracted by 0.575 dx, the direct scheme's offset at tau 0.62 (CurvedWallOffsetDirectForcing); plain BGK
     # bulk. (Before session 18 the Guo ring grew a mode here and diverged at t = 107; docs/ibm.md.) 819 200
     # cells, 12 800 steps: 22 min on 2 ranks, shared for its first 8 min (about 16-19 min alone).
-    re40direct) run re40direct_D16 numerics.resolution=16 obstacle.retraction=0.575 ibm.forcing=direct $re40 $oseen \
-                  $small numerics.endTime=80 ;;
+    re40direct) run re40direct_D16 $re40directD16 $small ;;
     # The same in the widest domain, 32 / 40 / 40 D (session 20; blockage 2.5 %): 2 949 120 cells, 12 800 steps,
-    # 56 min on 2 ranks at 11.1 million cell updates per second (session 20).
-    re40directWide) run re40directWide_D16 numerics.resolution=16 obstacle.retraction=0.575 ibm.forcing=direct $re40 \
-                      $oseen $wideLong numerics.endTime=80 ;;
+    # 56 min on 2 ranks at 11.1 million cell updates per second.
+    re40directWide) run re40directWide_D16 $re40directD16 $wideLong ;;
     *) echo "unknown set $set" >&2; exit 2 ;;
   esac
 done
