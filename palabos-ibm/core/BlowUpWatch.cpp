@@ -45,8 +45,16 @@ void declareWatch(SceneSchema& schema) {
         .describe("allowed |rho - 1|, lattice");
     schema.real("watch.maxStrain")
         .greaterThan(0)
-        .byDefault("0.1")
-        .describe("largest strain |T - T0| / T0 of a sheet or filament before stopping");
+        .byDefault("3")
+        .describe(
+            "largest strain |T - T0| / T0 of a sheet or filament before stopping (T = |dX/ds|^2; 3: "
+            "its length doubled)");
+    schema.real("watch.maxSpacing")
+        .greaterThan(0)
+        .byDefault("1")
+        .describe(
+            "largest distance between neighbouring points of a structure, lattice spacings, before "
+            "stopping (beyond one the fluid leaks between the markers)");
 }
 
 WatchLimits watchFromScene(const Scene& scene) {
@@ -55,6 +63,7 @@ WatchLimits watchFromScene(const Scene& scene) {
     limits.maxMach = scene.real("watch.maxMach");
     limits.densityBand = scene.real("watch.densityBand");
     limits.maxStrain = scene.real("watch.maxStrain");
+    limits.maxSpacing = scene.real("watch.maxSpacing");
     return limits;
 }
 

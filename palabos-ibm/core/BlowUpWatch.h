@@ -36,7 +36,8 @@ struct WatchLimits {
     long every = 50;           // steps between checks
     double maxMach = 0.5;      // lattice Mach |u| sqrt(3)
     double densityBand = 0.3;  // rho within [1 - band, 1 + band]
-    double maxStrain = 0.1;    // |T - T0| of the structures
+    double maxStrain = 3.0;    // |T - T0| / T0 of the structures (T = |dX/ds|^2): 3 is a doubled length
+    double maxSpacing = 1.0;  // largest distance between neighbouring points of a structure, lattice spacings
 };
 
 void declareWatch(SceneSchema& schema);

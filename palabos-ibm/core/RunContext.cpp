@@ -186,7 +186,8 @@ std::string RunContext::restartCheckpoint(
     if (spec.empty()) return {};
     const std::string dir =
         CheckpointStore(scene_.string("output.dir"), checkpointPolicy_.keep).resolve(spec, scene_);
-    // A restart continues the same scene: only the end time, the output and the run-control keys may change.
+    // A restart continues the same scene: only the end time, the averaging window, the output and the
+    // run-control keys may change.
     const Json state = CheckpointStore::readState(dir);
     if (state.contains("parameters")) {
         const Json& saved = state.at("parameters");
@@ -197,17 +198,17 @@ std::string RunContext::restartCheckpoint(
             return v.is_string() ? v.get<std::string>() : v.dump();
         };
         for (const auto& [key, value] : scene_.values()) {
-            const bool free = key == "numerics.endTime" || key == "fluid.blocks" ||
-                              key.rfind("output.", 0) == 0 || key.rfind("checkpoint.", 0) == 0 ||
-                              key.rfind("watch.", 0) == 0 ||
+            const bool free = key == "numerics.endTime" || key == "numerics.settledFrom" ||
+                              key == "fluid.blocks" || key.rfind("output.", 0) == 0 ||
+                              key.rfind("checkpoint.", 0) == 0 || key.rfind("watch.", 0) == 0 ||
                               (alsoFree && alsoFree(key, savedStep, savedValue));
             if (free || !saved.contains(key)) continue;
             const std::string savedText = *savedValue(key);
             if (savedText != value) {
                 throw scene_.error(
                     key, "differs from the checkpoint's value '" + savedText + "' (" + dir + ")",
-                    "the scene of the checkpointed run: only numerics.endTime, fluid.blocks, output.*, "
-                    "checkpoint.* and watch.* may change on restart");
+                    "the scene of the checkpointed run: only numerics.endTime, numerics.settledFrom, "
+                    "fluid.blocks, output.*, checkpoint.* and watch.* may change on restart");
             }
         }
     }

@@ -162,6 +162,18 @@ std::pair<double, double> FlexibleStructure::strainRange() const {
     return {lo, hi};
 }
 
+double FlexibleStructure::maxEdgeLength() const {
+    const Points& x = solver_->positions();
+    double longest = 0.0;
+    for (int j = 0; j < spec_.nj; ++j)
+        for (int i = 0; i + 1 < spec_.ni; ++i)
+            longest = std::max(longest, (x.col(index(i + 1, j)) - x.col(index(i, j))).squaredNorm());
+    for (int j = 0; j + 1 < spec_.nj; ++j)
+        for (int i = 0; i < spec_.ni; ++i)
+            longest = std::max(longest, (x.col(index(i, j + 1)) - x.col(index(i, j))).squaredNorm());
+    return std::sqrt(longest);
+}
+
 double FlexibleStructure::maxStrain() const {
     const auto [lo, hi] = strainRange();
     return std::max(-lo, hi);

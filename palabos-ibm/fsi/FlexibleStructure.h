@@ -65,6 +65,9 @@ public:
     double maxStrain() const;
     // The signed extremes of (T - T0) / T0 over the same edges: first < 0 is compression, second > 0 stretch.
     std::pair<double, double> strainRange() const;
+    // The longest distance between neighbouring points (along i or j), in L: what the immersed boundary needs
+    // below about one lattice spacing, or the fluid passes between the markers.
+    double maxEdgeLength() const;
     double maxSpeed() const;       // max |V|, in U
     double kineticEnergy() const;  // 1/2 sum drho |V|^2 area (physical drho), in rho_f U^2 L^3
     double elasticEnergy() const;

@@ -173,6 +173,15 @@ std::vector<FlexiblePart> flexiblePartsFromScene(const Scene& scene, const Scene
         } else {
             spec.nj = 1;
         }
+        // The blow-up watch stops a run whose points are further apart than watch.maxSpacing: refuse a
+        // structure that would start there.
+        const double apart = spec.spacing * cellsPerL, most = scene.real("watch.maxSpacing");
+        if (apart > most)
+            throw scene.error(points > 0 ? p + ".points" : p + ".pointsPerCell",
+                              "places the points of " + p + " " + number(apart) +
+                                  " lattice spacings apart, more than watch.maxSpacing = " + number(most),
+                              "points at most watch.maxSpacing apart (" + p +
+                                  ".pointsPerCell >= " + number(1.0 / most) + ")");
         // Placement: e1 tilted about e2, e2 made orthogonal to it.
         Vec3 e1 = unit(scene, p + ".e1");
         Vec3 e2 = scene.vector3(p + ".e2");

@@ -48,15 +48,31 @@ double flatness(const FlexibleStructure& s) {
 void SceneRun::resolveRestart() {
     // A structure that was not present at the checkpoint's time may be added, removed or changed, if it is
     // not present at that time in this scene either: a fluid-only spin-up continued with structures.
+    // The showCase's one insertion time for its structures (stirredTank's rags.insertTime) counts for every
+    // structure without its own, in the saved run as here.
+    const Scene& current = context_.scene();
+    const std::string& groupKey = showCase_.structuresInsertTimeKey;
     restartDir_ = context_.restartCheckpoint(
-        [this](const std::string& key, long savedStep, const RunContext::SavedValue& savedValue) {
+        [&](const std::string& key, long savedStep, const RunContext::SavedValue& savedValue) {
             const double t = frame_.time(savedStep);
+            const auto savedInsert = [&](const FlexiblePart& f) -> std::optional<std::string> {
+                if (!groupKey.empty() && !current.isSet(f.name + ".insertTime") && savedValue(groupKey))
+                    return savedValue(groupKey);
+                return savedValue(f.name + ".insertTime");
+            };
+            const auto wasAbsent = [&](const FlexiblePart& f) {
+                const std::optional<std::string> insert = savedInsert(f);
+                return !savedValue(f.name + ".kind") || (insert && std::stod(*insert) > t + 1e-12);
+            };
+            if (!groupKey.empty() && key == groupKey) {  // free if it moves no structure across t
+                for (const FlexiblePart& f : flexible_)
+                    if (!current.isSet(f.name + ".insertTime") && (!wasAbsent(f) || present(f, t)))
+                        return false;
+                return true;
+            }
             for (const FlexiblePart& f : flexible_) {
                 if (key.rfind(f.name + ".", 0) != 0) continue;
-                const std::optional<std::string> savedInsert = savedValue(f.name + ".insertTime");
-                const bool wasAbsent =
-                    !savedValue(f.name + ".kind") || (savedInsert && std::stod(*savedInsert) > t + 1e-12);
-                return wasAbsent && !present(f, t);
+                return wasAbsent(f) && !present(f, t);
             }
             return false;
         });
@@ -69,7 +85,9 @@ void SceneRun::resolveRestart() {
     auto savedPresent = [&](const std::string& name) {
         const auto kind = saved.find(name + ".kind");
         if (kind == saved.end() || (kind->second != "sheet" && kind->second != "filament")) return false;
-        const auto insert = saved.find(name + ".insertTime");
+        auto insert = saved.find(name + ".insertTime");
+        if (!groupKey.empty() && !scene.isSet(name + ".insertTime") && saved.count(groupKey))
+            insert = saved.find(groupKey);
         return insert == saved.end() || std::stod(insert->second) <= t + 1e-12;
     };
     for (const FlexiblePart& f : flexible_)

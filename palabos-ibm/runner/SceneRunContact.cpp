@@ -7,6 +7,8 @@
 #include "palabos-ibm/runner/SceneContact.h"
 #include "palabos-ibm/runner/SceneRunner.h"
 
+#include <algorithm>
+
 namespace pibm {
 
 void SceneRun::readContact() {
@@ -79,6 +81,11 @@ void SceneRun::registerContactState() {
             StateReader in(dir + "/contact.bin");
             contact_->load(in);
             in.finish();
+        },
+        // Contact holds state only once a structure is in the flow: a spin-up without structures has none.
+        [this](double t) {
+            return std::any_of(flexible_.begin(), flexible_.end(),
+                               [&](const FlexiblePart& f) { return present(f, t); });
         });
 }
 

@@ -28,7 +28,6 @@ namespace {
 
 using vec3::cross;
 
-
 std::string number(double v, int precision = 4) {
     std::ostringstream out;
     out.precision(precision);
@@ -79,7 +78,8 @@ void SceneRun::placeMarkers(long step) {
             throw Divergence("marker position", 0.0, step, std::string("a rigid part: ") + e.what(),
                              "every marker's kernel support inside the domain");
         throw Divergence(name + " strain |T - T0| / T0", strain, step, "the " + name + ": " + e.what(),
-                         "the structure inside the domain, watch.maxStrain = " + number(watch_.maxStrain, 3));
+                         "the structure inside the domain, watch.maxStrain = " + number(watch_.maxStrain, 3) +
+                             ", watch.maxSpacing = " + number(watch_.maxSpacing, 3) + " dx");
     }
 }
 
@@ -155,16 +155,28 @@ void SceneRun::assembleStages() {
         pipeline.add(
             "blow-up-watch",
             std::string(fluid_ ? "NaN, Mach <= " + number(watch.maxMach, 3) + ", density band" : "NaN") +
-                (flexible_.empty() ? "" : ", strain <= " + number(watch.maxStrain, 3)),
+                (flexible_.empty() ? ""
+                                   : ", strain <= " + number(watch.maxStrain, 3) +
+                                         ", point spacing <= " + number(watch.maxSpacing, 3) + " dx"),
             [this, watch](long step) {
                 if (fluid_) checkFluidHealth(fluid_->health(), step, watch);
+                const double cellsPerL = frame_.cellsPerUnit * frame_.lengthUnit;
                 for (std::size_t s = 0; s < flexible_.size(); ++s) {
                     if (!present(flexible_[s], time(step))) continue;
-                    const double strain = structure(flexible_[s].name).maxStrain();
+                    const FlexibleStructure& st = structure(flexible_[s].name);
+                    const double strain = st.maxStrain();
                     if (!(strain <= watch.maxStrain))
                         throw Divergence(flexible_[s].name + " strain |T - T0| / T0", strain, step,
                                          "the " + flexible_[s].name,
                                          "watch.maxStrain = " + number(watch.maxStrain));
+                    // The method's limit, whatever the material: markers further apart than about a
+                    // lattice spacing let the fluid through the sheet.
+                    const double spacing = st.maxEdgeLength() * cellsPerL;
+                    if (!(spacing <= watch.maxSpacing))
+                        throw Divergence(flexible_[s].name + " point spacing (lattice spacings)", spacing,
+                                         step, "the " + flexible_[s].name,
+                                         "watch.maxSpacing = " + number(watch.maxSpacing) +
+                                             " (more points: " + flexible_[s].name + ".pointsPerCell)");
                 }
             },
             watch.every);
@@ -414,6 +426,9 @@ void SceneRun::registerState() {
                 const double t = time(CheckpointStore::savedStep(dir));
                 for (const FlexiblePart& f : flexible_)
                     if (series.file() == f.name + ".csv") return !present(f, t);
+                if (series.file() == "contact.csv")  // a spin-up without structures had no contact stage
+                    return std::none_of(flexible_.begin(), flexible_.end(),
+                                        [&](const FlexiblePart& f) { return present(f, t); });
                 return series.file() == "fluid.csv";  // output.fluidEvery may change on a restart
             });
         });

@@ -123,28 +123,32 @@ TEST(BlowUpWatch, ReportsTheFirstBoundBroken) {
     EXPECT_EQ(divergenceOf(h, 1, WatchLimits{}).where(), "cell (4, 5, 6)");
 }
 
-// Checks: the limits' defaults (a check every 50 steps, Mach 0.5, density band 0.3, strain 0.1), the keys
-// that set them, and the bounds the schema puts on them.
+// Checks: the limits' defaults (a check every 50 steps, Mach 0.5, density band 0.3, strain 3, points at most
+// one lattice spacing apart), the keys that set them, and the bounds the schema puts on them.
 TEST(BlowUpWatch, LimitsFromTheScene) {
     const WatchLimits defaults = watchFromScene(test::runScene());
     EXPECT_EQ(defaults.every, 50);
     EXPECT_EQ(defaults.maxMach, 0.5);
     EXPECT_EQ(defaults.densityBand, 0.3);
-    EXPECT_EQ(defaults.maxStrain, 0.1);
+    EXPECT_EQ(defaults.maxStrain, 3.0);
+    EXPECT_EQ(defaults.maxSpacing, 1.0);
     const WatchLimits set = watchFromScene(test::runScene({{"watch.every", "10"},
                                                            {"watch.maxMach", "0.25"},
                                                            {"watch.densityBand", "0.05"},
-                                                           {"watch.maxStrain", "0.5"}}));
+                                                           {"watch.maxStrain", "0.5"},
+                                                           {"watch.maxSpacing", "1.5"}}));
     EXPECT_EQ(set.every, 10);
     EXPECT_EQ(set.maxMach, 0.25);
     EXPECT_EQ(set.densityBand, 0.05);
     EXPECT_EQ(set.maxStrain, 0.5);
+    EXPECT_EQ(set.maxSpacing, 1.5);
     for (const auto& [key, value] :
          std::vector<std::pair<std::string, std::string>>{{"watch.every", "0"},
                                                           {"watch.maxMach", "0"},
                                                           {"watch.densityBand", "1.5"},
                                                           {"watch.densityBand", "-0.1"},
-                                                          {"watch.maxStrain", "0"}}) {
+                                                          {"watch.maxStrain", "0"},
+                                                          {"watch.maxSpacing", "0"}}) {
         const SceneError error = test::sceneErrorOf([&] { test::runScene({{key, value}}); });
         EXPECT_EQ(error.key(), key) << error.what();
     }

@@ -14,6 +14,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <cmath>
 
 #include "palabos-ibm/fsi/FlexibleStructure.h"
 
@@ -60,6 +61,24 @@ TEST_P(AddedMass, LetsAFreeFilamentFallAtGNormalToIt) {
         EXPECT_NEAR((structure.velocities()(1, k) - before(1, k)) / dt, -g, 1e-9 * g) << "point " << k;
         EXPECT_NEAR(structure.velocities()(0, k), 0.0, 1e-12) << "point " << k;
     }
+}
+
+// The diagnostics the blow-up watch reads, on the hanging filament at rest: the top edge carries the weight
+// of everything below its midpoint, drho G (L - ds/2) = phi (T - 1), so maxStrain = drho G (L - ds/2) / phi
+// and maxEdgeLength = ds sqrt(1 + maxStrain). Tolerance 1 % of the strain (the discrete tension at rest).
+TEST(FlexibleStructure, StrainAndSpacingOfAHangingFilament) {
+    const double g = 0.5;
+    StructureSpec spec = filament({g, 0.0, 0.0});
+    spec.edges.iMin = EdgeCondition::Fixed;
+    FlexibleStructure structure(spec, 0.0);
+    EXPECT_EQ(structure.maxStrain(), 0.0);
+    EXPECT_NEAR(structure.maxEdgeLength(), spec.spacing, 1e-15);
+    const Eigen::Matrix3Xd noFluid = Eigen::Matrix3Xd::Zero(3, structure.pointCount());
+    for (int n = 0; n < 400; ++n) structure.step(0.25, noFluid);
+    const double strain = spec.density * g * (1.0 - 0.5 * spec.spacing) / spec.tension;
+    EXPECT_NEAR(structure.maxStrain() / strain, 1.0, 0.01) << structure.maxStrain() << " against " << strain;
+    EXPECT_NEAR(structure.maxEdgeLength() / spec.spacing, std::sqrt(1.0 + structure.maxStrain()), 1e-12);
+    EXPECT_GT(structure.maxEdgeLength(), spec.spacing * (1.0 + 0.49 * strain));
 }
 
 // 0: the plain staggered scheme; 0.67: the L/16 filament's m_a (4 dx / S per unit area, S = 3/8).

@@ -67,6 +67,8 @@ pibm_bad_scene(partWithoutKind "rag1.tension.*rag1 is not a section of this scen
                "<scene>${box}<rag1><tension>1</tension></rag1></scene>")
 pibm_bad_scene(partOutside "rag1.centre.*puts rag1 .with its kernel support. partly outside the domain"
                "<scene>${box}<rag1><kind>sheet</kind>${sheet}<centre>0.8 0 0</centre></rag1></scene>")
+pibm_bad_scene(pointsTooSparse "rag1.pointsPerCell.*places the points of rag1 [0-9.]+ lattice spacings apart, more than watch.maxSpacing = 1"
+               "<scene>${box}<rag1><kind>sheet</kind>${sheet}<centre>0 0 0</centre><pointsPerCell>0.5</pointsPerCell></rag1></scene>")
 pibm_bad_scene(partInsideRigid "rag1.centre.*puts rag1 partly inside the rigid part pole"
                "<scene>${box}<pole><kind>sphere</kind><diameter>0.6</diameter></pole><rag1><kind>sheet</kind>${sheet}<centre>0 0 0</centre></rag1></scene>")
 pibm_bad_scene(releaseBeforeInsert "rag1.releaseTime.*is before rag1.insertTime"

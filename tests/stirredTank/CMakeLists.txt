@@ -45,3 +45,11 @@ string(REPLACE ";" " " tankCiWords "${tankCi}")
 add_test(NAME validation_stirredTankCoarse
          COMMAND bash -c "rm -rf '${dir}' && ${PIBM_MPIEXEC} ${PIBM_MPIEXEC_FLAGS_STRING} -n 2 '${tank}' '${tankScene}' ${tankCiWords} output.dir='${dir}' && bash '${PROJECT_SOURCE_DIR}/tests/tools/checkSummary.sh' '${dir}/summary.json' power_number 0.5 5 power_number 2.8 3.4 flow_number 0.02 1 flow_number 0.147 0.180 revolutions 2.0 2.1 max_strain 0 0.1 height_above_bottom 0.01 0.33 && grep -q '\"status\": *\"completed\"' '${dir}/summary.json'")
 set_tests_properties(validation_stirredTankCoarse PROPERTIES PROCESSORS 2 TIMEOUT 400 LABELS "validation;np2")
+
+# The spin-up once, the material runs from its checkpoint: the showCase's rags.insertTime may move after the
+# checkpoint's time on a restart, and the continued run is the run from the start (spinUpRags.sh).
+add_test(NAME restart_stirredTankSpinUp
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/spinUpRags.sh ${tank} ${tankScene} ${CMAKE_CURRENT_BINARY_DIR}/spinUp
+                 ${PIBM_MPIEXEC} ${PIBM_MPIEXEC_FLAGS} -- numerics.resolution=24 rag2.insertTime=100
+                 output.probeEvery=0.003 output.fluidEvery=0.03)
+set_tests_properties(restart_stirredTankSpinUp PROPERTIES PROCESSORS 2 TIMEOUT 300 LABELS "mpi;np2")
