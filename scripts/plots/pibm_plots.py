@@ -105,4 +105,5 @@ def main(run, usage):
     except InputError as e:
         print(f"error: {e}", file=sys.stderr)
         sys.exit(1)
-    print(f"wrote {written}")
+    if written is not None:
+        print(f"wrote {written}")

@@ -12,6 +12,8 @@ name=$1 results=$2
 # The plot scripts of each showCase (the PNGs it ends with).
 case $name in
   flappingFlag | flappingFilament) plots=(plot_trailing_edge.py) ;;  # trailing_edge.png
+  waterTunnel) plots=(plot_rag_displacements.py plot_slices.py) ;;   # displacements.png, slices.png (Figure 5)
+  stirredTank) plots=(plot_slices.py) ;;                              # slices.png (Figure 6)
   *) plots=() ;;
 esac
 [ ${#plots[@]} -gt 0 ] || exit 0

@@ -6,13 +6,17 @@
 // the rag, in one immersed boundary. The rag's series (rag.csv: its centre, corners and edge midpoints, the
 // displacements a digital image correlation measures) come from the runner; this program adds what the
 // paper observed, in physical units through tunnel.lengthUnit and tunnel.velocityUnit:
-//   summary.json  travel_first_second_mm (the centroid's streamwise travel in the first second after the
-//                 release), rise_max_mm (its highest point above the release height) and when, drop_final_mm,
-//                 travel_final_mm, the pole's drag coefficient while the rag is clamped
+//   summary.json  reynolds, froude, travel_first_second_mm (the centroid's streamwise travel in the first
+//                 second after the release), rise_max_mm (its highest point above the release height) and
+//                 when, drop_final_mm, travel_final_mm, each tracked point's displacement from the release to
+//                 the end (tracked_points_displacement_mm: x, y, z), the pole's drag coefficient while the
+//                 rag is clamped
 //
 //   waterTunnel [scene.xml] [section.key=value ...] [--dry-run] [--help]
 #include <algorithm>
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include "palabos-ibm/analysis/SeriesStatistics.h"
 #include "palabos-ibm/runner/FlappingAnalysis.h"
@@ -32,6 +36,8 @@ void analyse(SceneRun& run) {
     const std::vector<double> t = rag.column("t"), x = rag.column("centroid_x"), z = rag.column("centroid_z");
     const double release = scene.has("rag.releaseTime") ? scene.real("rag.releaseTime") : 0.0;
     Json& s = run.summary();
+    s["reynolds"] = scene.real("flow.Re");
+    s["froude"] = scene.real("flow.Fr");
     s["release_time_s"] = release / second;
     if (t.empty() || t.back() <= release) {
         s["travel_first_second_mm"] = Json();
@@ -49,6 +55,18 @@ void analyse(SceneRun& run) {
     s["rise_max_mm"] = mm * rise;
     s["rise_max_after_s"] = (riseTime - release) / second;
     s["travel_final_mm"] = mm * (x.back() - x0);
+    // What a DIC measures: each tracked point's displacement from the release to the end, x, y, z in mm.
+    Json tracked = Json::object();
+    for (const char* point : {"centre", "corner_i0_j0", "corner_i1_j0", "corner_i0_j1", "corner_i1_j1",
+                              "edge_iMin", "edge_iMax", "edge_jMin", "edge_jMax"}) {
+        Json d = Json::array();
+        for (const char* axis : {"_x", "_y", "_z"}) {
+            const std::vector<double> c = rag.column(std::string(point) + axis);
+            d.push_back(mm * (c.back() - valueAt(t, c, release)));
+        }
+        tracked[point] = d;
+    }
+    s["tracked_points_displacement_mm"] = tracked;
     s["drop_final_mm"] = mm * (z0 - z.back());
     s["simulated_after_release_s"] = (t.back() - release) / second;
     // The pole's drag while the rag is clamped, over 1/2 rho U^2 D l (l: its length).

@@ -25,7 +25,7 @@
     <domain>
         <shape>box</shape>
         <lower>-3 -0.78125 -0.78125</lower> <!-- 75 mm x 75 mm section, 3 L upstream of the pole -->
-        <upper>10 0.78125 0.78125</upper>   <!-- 10 L downstream -->
+        <upper>22 0.78125 0.78125</upper>   <!-- 22 L downstream: the rag, carried at about 0.9 U, stays in for 2 s -->
         <xMin>velocity</xMin>
         <xMax>pressure</xMax>
         <yMin>noSlip</yMin>             <!-- the tunnel's walls -->

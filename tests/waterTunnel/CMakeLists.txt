@@ -21,12 +21,16 @@ add_test(NAME stages_waterTunnelNoWeight COMMAND ${PIBM_EXPECT} --match "${tunne
   -- ${tunnel} ${tunnelScene} numerics.resolution=16 flow.Fr=0 --dry-run)
 set_tests_properties(stages_waterTunnelNoWeight PROPERTIES TIMEOUT 60)
 
-# The coarse run: completes with the strain watch on, no rag point inside the pole or closer than half the
-# contact distance. Regression bands only, +-20 % around today's values (no literature value applies to
-# 0.06 s after the release on this grid): the centroid's travel -0.41 mm (toward the pole, into its wake)
-# and drop 0.54 mm; the pole's drag coefficient while the rag is clamped, 2.82 (a cylinder at Re 2e4 has
-# about 1.0-1.2, Zdravkovich 1997; the pole is 3.3 cells across, where the diffuse wall widens it).
+# The coarse run, 0.3 s after the release (t = 2 + 2.8 L/U), at 16 cells per L (3 mm: the clamp, 7.7 mm behind
+# the pole, must lie outside the contact distance of 2 dx, 8 mm at 4 mm): completes with the blow-up watch
+# on, no rag point inside the pole or closer than half the contact distance, and the rag moved downstream (more
+# than 1 mm: the stream carries it, the experiment's first second saw little travel, the paper's simulation
+# more). Regression bands, +-20 % around today's values (no literature value applies to this grid and time):
+# the centroid's travel 4.28 mm; the largest strain 0.203 (|T - T0| / T0: the light rag in the pole's wake); the
+# pole's drag coefficient while the rag is clamped, 2.90 (a cylinder at Re 2e4 has about 1.0-1.2, Zdravkovich
+# 1997; the pole is 3.3 cells across, where the diffuse wall widens it). Then the plots scripts/run.sh draws:
+# displacements.png (the tracked points) and slices.png (the slice at the release).
 set(dir ${CMAKE_CURRENT_BINARY_DIR}/coarse)
 add_test(NAME validation_waterTunnelCoarse
-         COMMAND bash -c "rm -rf '${dir}' && ${PIBM_MPIEXEC} ${PIBM_MPIEXEC_FLAGS_STRING} -n 2 '${tunnel}' '${tunnelScene}' numerics.resolution=16 numerics.endTime=2.6 output.dir='${dir}' && bash '${PROJECT_SOURCE_DIR}/tests/tools/checkSummary.sh' '${dir}/summary.json' penetrations 0 0 max_strain 0 0.1 travel_final_mm -0.49 -0.33 drop_final_mm 0.43 0.64 pole_drag_coefficient_clamped 2.26 3.39 && grep -q '\"status\": *\"completed\"' '${dir}/summary.json'")
-set_tests_properties(validation_waterTunnelCoarse PROPERTIES PROCESSORS 2 TIMEOUT 300 LABELS "validation;np2")
+         COMMAND bash -c "rm -rf '${dir}' && ${PIBM_MPIEXEC} ${PIBM_MPIEXEC_FLAGS_STRING} -n 2 '${tunnel}' '${tunnelScene}' numerics.resolution=16 numerics.endTime=4.8 output.dir='${dir}' && bash '${PROJECT_SOURCE_DIR}/tests/tools/checkSummary.sh' '${dir}/summary.json' penetrations 0 0 travel_final_mm 1 1000 travel_final_mm 3.42 5.13 max_strain 0.162 0.244 pole_drag_coefficient_clamped 2.32 3.48 && grep -q '\"status\": *\"completed\"' '${dir}/summary.json' && PIBM_PYTHON='${PIBM_PYTHON}' bash '${PROJECT_SOURCE_DIR}/scripts/plots/plot_run.sh' waterTunnel '${dir}' && test -s '${dir}/displacements.png' && test -s '${dir}/slices.png'")
+set_tests_properties(validation_waterTunnelCoarse PROPERTIES PROCESSORS 2 TIMEOUT 400 LABELS "validation;np2;python")
