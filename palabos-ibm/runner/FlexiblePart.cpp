@@ -173,10 +173,10 @@ std::vector<FlexiblePart> flexiblePartsFromScene(const Scene& scene, const Scene
         } else {
             spec.nj = 1;
         }
-        // The blow-up watch stops a run whose points are further apart than watch.maxSpacing: refuse a
-        // structure that would start there.
+        // With a fluid, the blow-up watch stops a run whose points are further apart than watch.maxSpacing:
+        // refuse a structure that would start there.
         const double apart = spec.spacing * cellsPerL, most = scene.real("watch.maxSpacing");
-        if (apart > most)
+        if (!noFluid && apart > most)
             throw scene.error(points > 0 ? p + ".points" : p + ".pointsPerCell",
                               "places the points of " + p + " " + number(apart) +
                                   " lattice spacings apart, more than watch.maxSpacing = " + number(most),
