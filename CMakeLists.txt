@@ -20,6 +20,7 @@ option(PIBM_BUILD_BENCHMARKS "Build the benchmarks (needs Google Benchmark)" ${P
 
 find_package(MPI REQUIRED COMPONENTS C CXX)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(CHOLMOD REQUIRED)          # cmake/FindCHOLMOD.cmake: Debian libsuitesparse-dev, the solid's solver
 find_package(nlohmann_json 3.10 REQUIRED)   # Debian nlohmann-json3-dev: summary.json, checkpoints
 find_package(Palabos REQUIRED)          # cmake/FindPalabos.cmake: Debian libplb-dev or -DPalabos_ROOT=<prefix>
 set(HDF5_PREFER_PARALLEL ON)
@@ -58,7 +59,7 @@ include(CMakePackageConfigHelpers)
 install(TARGETS palabos_ibm ${PIBM_MODULE_TARGETS} EXPORT PalabosIBMTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY palabos-ibm/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/palabos-ibm FILES_MATCHING PATTERN "*.h" PATTERN "*.hh")
-install(FILES cmake/FindPalabos.cmake DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/PalabosIBM)
+install(FILES cmake/FindPalabos.cmake cmake/FindCHOLMOD.cmake DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/PalabosIBM)
 install(EXPORT PalabosIBMTargets NAMESPACE PalabosIBM:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/PalabosIBM)
 configure_package_config_file(cmake/PalabosIBMConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/PalabosIBMConfig.cmake
                               INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/PalabosIBM)

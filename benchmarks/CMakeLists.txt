@@ -18,3 +18,7 @@ endif()
 add_executable(circularCouette circularCouette.cpp)
 target_include_directories(circularCouette PRIVATE ${PROJECT_SOURCE_DIR}/tests/fluid)
 target_link_libraries(circularCouette PRIVATE palabos_ibm pibm_warnings)
+
+# The implicit solid alone, per point and step (docs/solid.md, docs/performance.md).
+add_executable(solidBenchmark solidBenchmark.cpp)
+target_link_libraries(solidBenchmark PRIVATE palabos_ibm pibm_warnings)

@@ -11,6 +11,8 @@ PIBM_PACKAGES=(
   "make:build tool"
   "libplb-dev:Palabos 1.5, the lattice Boltzmann library the plugin extends"
   "libeigen3-dev:sparse linear algebra for the solid solver"
+  "libsuitesparse-dev:CHOLMOD, the solid solver's sparse Cholesky"
+  "libopenblas0-serial:a fast single-threaded BLAS under CHOLMOD"
   "nlohmann-json3-dev:JSON for summary.json and checkpoints"
   "libtinyxml-dev:XML reader used by Palabos"
   "libopenmpi-dev:MPI for parallel runs"

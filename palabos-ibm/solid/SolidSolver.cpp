@@ -3,6 +3,8 @@
 
 #include "palabos-ibm/io/StateArchive.h"
 
+#include <Eigen/QR>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -39,12 +41,14 @@ void SolidSolver::setPositions(const Points& x) {
     if (x.cols() != x_.cols()) throw std::invalid_argument("solid: setPositions with the wrong point count");
     for (int k = 0; k < grid_.size(); ++k)
         if (!heldPoints()[static_cast<std::size_t>(k)]) x_.col(k) = x.col(k);
+    previousSteps_.clear();  // a state set from outside: nothing to extrapolate from
 }
 
 void SolidSolver::setVelocities(const Points& v) {
     if (v.cols() != v_.cols()) throw std::invalid_argument("solid: setVelocities with the wrong point count");
     for (int k = 0; k < grid_.size(); ++k)
         if (!heldPoints()[static_cast<std::size_t>(k)]) v_.col(k) = v.col(k);
+    previousSteps_.clear();
 }
 
 void SolidSolver::setExternalForce(const Points& forcePerArea) {
@@ -114,58 +118,113 @@ void SolidSolver::stepExplicit(double dt) {
     }
 }
 
+Eigen::VectorXd SolidSolver::unknownsOf(const Points& p) const {
+    Eigen::VectorXd u(unknowns_);
+    for (std::size_t e = 0; e < dof_.size(); ++e)
+        if (dof_[e] >= 0) u[dof_[e]] = p.data()[e];
+    return u;
+}
+
+void SolidSolver::setUnknowns(const Eigen::VectorXd& u, Points& p) const {
+    for (std::size_t e = 0; e < dof_.size(); ++e)
+        if (dof_[e] >= 0) p.data()[e] = u[dof_[e]];
+}
+
+Points SolidSolver::firstGuess(const Points& inertialTarget) const {
+    if (previousSteps_.size() < 3) return inertialTarget;
+    Points y = 3.0 * (previousSteps_[2] - previousSteps_[1]) + previousSteps_[0];
+    for (int k = 0; k < grid_.size(); ++k)
+        if (heldPoints()[static_cast<std::size_t>(k)]) y.col(k) = x_.col(k);
+    return y;
+}
+
+void SolidSolver::computeResidual(const Points& y, const Points& inertialTarget, double c,
+                                  Eigen::VectorXd& r) const {
+    const Points f = totalNodalForce(y);
+    for (int k = 0; k < grid_.size(); ++k) {
+        const double m = parameters_.density * weight_[k];
+        for (int d = 0; d < 3; ++d) {
+            const int u = dof_[static_cast<std::size_t>(3 * k + d)];
+            if (u >= 0) r[u] = m * (y(d, k) - inertialTarget(d, k)) - c * f(d, k);
+        }
+    }
+}
+
+void SolidSolver::refactorize(const Points& y, double c) {
+    assembleJacobian(y, c);
+    factorizationPoint_ = y;
+    linearSolver_.factorize(jacobian_);
+    factorized_ = true;
+    factorizedScale_ = c;
+    ++factorizations_;
+}
+
 void SolidSolver::stepImplicit(double dt) {
     // Unknown Y = X^{n+theta}:  M (Y - X^n - theta dt V^n) - theta^2 dt^2 F(Y) = 0,
     // Jacobian M + theta^2 dt^2 H(Y). Massless: theta = 1, i.e. the equilibrium F(X^{n+1}) = 0.
     const double theta = parameters_.density > 0.0 ? integration_.theta : 1.0;
     const double c = theta * theta * dt * dt;
     const int n = grid_.size();
-    Points y = x_ + (theta * dt) * v_;
+    Points inertialTarget = x_ + (theta * dt) * v_;  // X^n + theta dt V^n
     for (int k = 0; k < n; ++k)
-        if (heldPoints()[static_cast<std::size_t>(k)]) y.col(k) = x_.col(k);
-    const Points inertialTarget = y;  // X^n + theta dt V^n
+        if (heldPoints()[static_cast<std::size_t>(k)]) inertialTarget.col(k) = x_.col(k);
+    if (c != previousScale_) previousSteps_.clear();
+    Points y = firstGuess(inertialTarget);
 
-    Eigen::VectorXd residual(unknowns_);
-    int iteration = 0;
+    // Chord Newton on one kept factorisation, Anderson-accelerated: with f_k the chord update at Y_k and
+    // the differences dF, dY of the last m updates and iterates, Y_k+1 = Y_k + f_k - (dY + dF) gamma,
+    // gamma = argmin |f_k - dF gamma|.
+    const int depth = std::max(0, integration_.andersonDepth);
+    const int refreshAfter = std::max(1, integration_.refreshAfter);
+    const double tolerance = integration_.newtonTolerance * grid_.spacing();
+    bool refresh = !factorized_ || c != factorizedScale_ || lastNewtonIterations_ > refreshAfter;
+    Eigen::VectorXd residual(unknowns_), yu = unknownsOf(y), previousUpdate, previousIterate;
+    Eigen::MatrixXd updateDifferences(unknowns_, depth), iterateDifferences(unknowns_, depth);
+    int stored = 0, onThisMatrix = 0, iteration = 0;
     double previousSize = 0.0;
-    bool refreshJacobian = false;
     for (;; ++iteration) {
         if (iteration == integration_.maxNewtonIterations)
             throw std::runtime_error("solid: Newton did not converge in " + std::to_string(iteration) +
                                      " iterations at t = " + std::to_string(time_));
-        const Points f = totalNodalForce(y);
-        for (int k = 0; k < n; ++k) {
-            const double m = parameters_.density * weight_[k];
-            for (int d = 0; d < 3; ++d) {
-                const int u = dof_[static_cast<std::size_t>(3 * k + d)];
-                if (u >= 0) residual[u] = m * (y(d, k) - inertialTarget(d, k)) - c * f(d, k);
-            }
+        computeResidual(y, inertialTarget, c, residual);
+        if (refresh) {
+            refactorize(y, c);
+            refresh = false;
+            stored = onThisMatrix = 0;
+            previousUpdate.resize(0);
         }
-        // Lagged Jacobian (chord Newton): the factorisation is kept across iterations and steps
-        // while the iteration contracts by at least 4 per iteration; refreshed otherwise.
-        if (!factorized_ || c != factorizedScale_ || refreshJacobian) {
-            assembleJacobian(y, c);
-            factorizationPoint_ = y;
-            linearSolver_.factorize(jacobian_);
-            factorized_ = true;
-            factorizedScale_ = c;
-            refreshJacobian = false;
-            ++factorizations_;
+        const Eigen::VectorXd update = linearSolver_.solve(-residual);
+        if (!update.allFinite()) throw std::runtime_error("solid: non-finite Newton update");
+        const double size = update.lpNorm<Eigen::Infinity>();
+        if (size <= tolerance) {
+            yu += update;
+            setUnknowns(yu, y);
+            break;
         }
-        const Eigen::VectorXd delta = linearSolver_.solve(-residual);
-        for (int k = 0; k < n; ++k)
-            for (int d = 0; d < 3; ++d) {
-                const int u = dof_[static_cast<std::size_t>(3 * k + d)];
-                if (u >= 0) y(d, k) += delta[u];
-            }
-        if (!delta.allFinite()) throw std::runtime_error("solid: non-finite Newton update");
-        const double size = delta.lpNorm<Eigen::Infinity>();
-        if (size <= integration_.newtonTolerance * grid_.spacing()) break;
-        if (iteration > 0 && size > 0.25 * previousSize) refreshJacobian = true;
+        // A new matrix after 2 refreshAfter iterations on this one, or at once when the iteration diverges.
+        if (++onThisMatrix >= 2 * refreshAfter || (onThisMatrix > 1 && size > 2.0 * previousSize))
+            refresh = true;
         previousSize = size;
+        Eigen::VectorXd next = yu + update;
+        if (depth > 0 && previousUpdate.size() > 0) {
+            // The newest difference replaces the oldest (a ring of `depth` columns).
+            const int slot = stored < depth ? stored++ : (onThisMatrix - 2) % depth;
+            updateDifferences.col(slot) = update - previousUpdate;
+            iterateDifferences.col(slot) = yu - previousIterate;
+            const Eigen::VectorXd gamma =
+                updateDifferences.leftCols(stored).colPivHouseholderQr().solve(update);
+            next -= (iterateDifferences.leftCols(stored) + updateDifferences.leftCols(stored)) * gamma;
+        }
+        previousUpdate = update;
+        previousIterate = yu;
+        yu = next;
+        setUnknowns(yu, y);
     }
     lastNewtonIterations_ = iteration + 1;
     totalNewtonIterations_ += lastNewtonIterations_;
+    previousSteps_.push_back(y);
+    if (previousSteps_.size() > 3) previousSteps_.erase(previousSteps_.begin());
+    previousScale_ = c;
 
     // X^{n+1} = X^n + (Y - X^n) / theta;  V^{n+1} = (V^theta - (1 - theta) V^n) / theta.
     const Points vTheta = (y - x_) / (theta * dt);
@@ -231,6 +290,9 @@ void SolidSolver::save(StateWriter& out, const std::string& prefix) const {
     out.putInteger(prefix + ".factorized", factorized_ ? 1 : 0);
     out.put(prefix + ".factorizedScale", factorizedScale_);
     if (factorized_) put("factorizationPoint", factorizationPoint_);
+    out.putInteger(prefix + ".previousSteps", static_cast<long>(previousSteps_.size()));
+    out.put(prefix + ".previousScale", previousScale_);
+    for (const Points& p : previousSteps_) put("previousStep", p);
 }
 
 void SolidSolver::load(StateReader& in, const std::string& prefix) {
@@ -254,6 +316,12 @@ void SolidSolver::load(StateReader& in, const std::string& prefix) {
         assembleJacobian(factorizationPoint_, factorizedScale_);
         linearSolver_.factorize(jacobian_);
     }
+    const long steps = in.getInteger(prefix + ".previousSteps");
+    if (steps < 0 || steps > 3)
+        throw std::runtime_error(in.path() + ": " + prefix + ".previousSteps out of range");
+    previousScale_ = in.getValue(prefix + ".previousScale");
+    previousSteps_.assign(static_cast<std::size_t>(steps), Points());
+    for (Points& p : previousSteps_) get("previousStep", p);
 }
 
 void SolidSolver::checkFinite() const {

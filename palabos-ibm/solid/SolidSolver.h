@@ -21,13 +21,22 @@
 // Time schemes (TimeIntegration):
 //   Implicit, theta = 1/2 (default): the implicit midpoint rule, second order, symplectic; no
 //     numerical damping (|amplification| = 1 for a linear oscillator) and a period lengthened by
-//     (omega dt)^2 / 12. Stable for any dt (A-stable), solved by Newton with the Gauss-Newton Hessian.
+//     (omega dt)^2 / 12. Stable for any dt (A-stable), solved by a chord Newton with the Gauss-Newton Hessian
+//     (below).
 //   Implicit, theta in (1/2, 1]: X^{n+theta} = (1-theta) X^n + theta X^{n+1} carries the forces; for a
 //     linear oscillator the amplification is (1 + i (1-theta) w) / (1 - i theta w), w = omega dt, i.e.
 //     |A|^2 = (1 + (1-theta)^2 w^2) / (1 + theta^2 w^2) per step (theta = 1: backward Euler). First order.
 //   Explicit: the paper's first-order scheme (symplectic Euler: V += dt a(X); X += dt V). Stable only for
 //     dt <= ds sqrt(drho / E_s) with E_s = 2 phi (stretching) and dt <= ds^2 / (2 sqrt(zeta / drho))
 //     (bending): explicitTimeStepLimit(). Needs drho > 0.
+//
+// The implicit step's nonlinear solve (docs/solid.md, "Newton"): the first guess extrapolates the last three
+// steps' X^{n+theta} (quadratically; X^n + theta dt V^n until there are three); the iteration is a chord
+// Newton, one factorisation of M + theta^2 dt^2 H kept over many steps, accelerated by Anderson mixing of its
+// last `andersonDepth` updates (type II, Walker & Ni 2011), which restores the convergence the kept matrix
+// loses as the sheet turns. The matrix is refactorised at the next step's first guess when a step needed
+// more than `refreshAfter` iterations, and within a step after 2 refreshAfter iterations on one matrix or
+// when the updates grow.
 #pragma once
 
 #include <string>
@@ -55,9 +64,11 @@ enum class TimeScheme { Explicit, Implicit };
 struct TimeIntegration {
     TimeScheme scheme = TimeScheme::Implicit;
     double theta = 0.5;  // implicit only, in [1/2, 1]
-    LinearSolverKind linearSolver = LinearSolverKind::Ldlt;
+    LinearSolverKind linearSolver = LinearSolverKind::Cholmod;
     double newtonTolerance = 1e-10;  // on max |dX| / ds
-    int maxNewtonIterations = 30;
+    int maxNewtonIterations = 100;
+    int andersonDepth = 3;  // updates mixed by the Anderson acceleration; 0: the plain chord iteration
+    int refreshAfter = 10;  // Newton iterations of one step beyond which the matrix is refactorised
 };
 
 class SolidSolver {
@@ -103,8 +114,9 @@ public:
     long totalNewtonIterations() const { return totalNewtonIterations_; }
     long factorizations() const { return factorizations_; }  // of the Newton matrix, so far
 
-    // Checkpoints: the whole state (positions, velocities, external force, time, the Newton counters and
-    // the point the kept factorisation was assembled at), under sections named `prefix`.*. A restored
+    // Checkpoints: the whole state (positions, velocities, external force, time, the Newton counters, the
+    // steps the first guess extrapolates and the point the kept factorisation was assembled at), under
+    // sections named `prefix`.*. A restored
     // solver continues bit for bit as the saved one would have. load() throws std::runtime_error when
     // the archive holds another grid.
     void save(StateWriter& out, const std::string& prefix) const;
@@ -114,6 +126,13 @@ private:
     void stepExplicit(double dt);
     void stepImplicit(double dt);
     Points totalNodalForce(const Points& x) const;  // elastic + gravity + external, per point
+    // The first guess of Y = X^{n+theta}: extrapolated from the last three steps' Y when there are three.
+    Points firstGuess(const Points& inertialTarget) const;
+    // r = M (Y - target) - c F(Y) on the unknowns.
+    void computeResidual(const Points& y, const Points& inertialTarget, double c, Eigen::VectorXd& r) const;
+    void refactorize(const Points& y, double c);
+    Eigen::VectorXd unknownsOf(const Points& p) const;
+    void setUnknowns(const Eigen::VectorXd& u, Points& p) const;
     // jacobian_ = M + c H(y) on the unknowns, into a sparsity pattern built on the first call.
     void assembleJacobian(const Points& y, double c);
     void buildJacobianPattern();
@@ -139,6 +158,8 @@ private:
     bool factorized_ = false;
     double factorizedScale_ = 0.0;
     long factorizations_ = 0;
+    std::vector<Points> previousSteps_;  // the last (up to 3) steps' Y, oldest first, at one time step
+    double previousScale_ = 0.0;         // the c = theta^2 dt^2 they were taken with
 };
 
 }  // namespace pibm

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 #include "palabos-ibm/solid/SparseLinearSolver.h"
 
+#include <Eigen/CholmodSupport>
 #include <Eigen/IterativeLinearSolvers>
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseLU>
@@ -9,6 +10,7 @@
 namespace pibm {
 
 struct SparseLinearSolver::Impl {
+    Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>> cholmod;
     Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt;
     Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>> lu;
     Eigen::BiCGSTAB<Eigen::SparseMatrix<double>, Eigen::IncompleteLUT<double>> bicgstab;
@@ -17,14 +19,17 @@ struct SparseLinearSolver::Impl {
 };
 
 LinearSolverKind parseLinearSolverKind(const std::string& text) {
+    if (text == "cholmod") return LinearSolverKind::Cholmod;
     if (text == "ldlt") return LinearSolverKind::Ldlt;
     if (text == "lu") return LinearSolverKind::Lu;
     if (text == "bicgstab") return LinearSolverKind::BiCgStab;
-    throw std::invalid_argument("unknown linear solver '" + text + "' (ldlt | lu | bicgstab)");
+    throw std::invalid_argument("unknown linear solver '" + text + "' (cholmod | ldlt | lu | bicgstab)");
 }
 
 std::string toString(LinearSolverKind kind) {
     switch (kind) {
+        case LinearSolverKind::Cholmod:
+            return "cholmod";
         case LinearSolverKind::Ldlt:
             return "ldlt";
         case LinearSolverKind::Lu:
@@ -46,6 +51,12 @@ void SparseLinearSolver::factorize(const Eigen::SparseMatrix<double>& a) {
     Impl& s = *impl_;
     const bool samePattern = s.analysed && s.rows == a.rows() && s.nonZeros == a.nonZeros();
     switch (kind_) {
+        case LinearSolverKind::Cholmod:
+            if (!samePattern) s.cholmod.analyzePattern(a);
+            s.cholmod.factorize(a);
+            if (s.cholmod.info() != Eigen::Success)
+                throw std::runtime_error("solid: the system is not positive definite (CHOLMOD)");
+            break;
         case LinearSolverKind::Ldlt:
             if (!samePattern) s.ldlt.analyzePattern(a);
             s.ldlt.factorize(a);
@@ -69,6 +80,8 @@ void SparseLinearSolver::factorize(const Eigen::SparseMatrix<double>& a) {
 
 Eigen::VectorXd SparseLinearSolver::solve(const Eigen::VectorXd& b) const {
     switch (kind_) {
+        case LinearSolverKind::Cholmod:
+            return impl_->cholmod.solve(b);
         case LinearSolverKind::Ldlt:
             return impl_->ldlt.solve(b);
         case LinearSolverKind::Lu:

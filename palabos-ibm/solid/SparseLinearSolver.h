@@ -11,12 +11,14 @@
 namespace pibm {
 
 enum class LinearSolverKind {
-    Ldlt,      // Eigen::SimplicialLDLT (AMD ordering): the default, fastest measured (docs/solid.md)
+    Cholmod,   // CHOLMOD's supernodal Cholesky (SuiteSparse) through Eigen: the default, fastest measured
+               // (docs/solid.md); needs the matrix positive definite, which mass + dt^2 stiffness is
+    Ldlt,      // Eigen::SimplicialLDLT (AMD ordering)
     Lu,        // Eigen::SparseLU (COLAMD)
     BiCgStab,  // Eigen::BiCGSTAB with an incomplete LU preconditioner (as in the paper)
 };
 
-LinearSolverKind parseLinearSolverKind(const std::string& text);  // "ldlt" | "lu" | "bicgstab"
+LinearSolverKind parseLinearSolverKind(const std::string& text);  // "cholmod" | "ldlt" | "lu" | "bicgstab"
 std::string toString(LinearSolverKind kind);
 
 class SparseLinearSolver {

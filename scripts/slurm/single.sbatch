@@ -20,6 +20,8 @@ exe=build/showCases/$name/$name
 [ -x "$exe" ] || { echo "build first: cmake -S . -B build -DCMAKE_BUILD_TYPE=Release && cmake --build build -j"; exit 2; }
 out=results/$name
 for arg in "$@"; do case $arg in output.dir=*) out=${arg#output.dir=} ;; esac; done
+# One MPI rank per core: the solid's BLAS and CHOLMOD's OpenMP must not start threads of their own.
+export OPENBLAS_NUM_THREADS=${OPENBLAS_NUM_THREADS:-1} OMP_NUM_THREADS=${OMP_NUM_THREADS:-1}
 srun "$exe" "showCases/$name/$name.xml" "output.dir=$out" "$@"
 # The PNGs, drawn from the run's CSV series (matplotlib, needs no display).
 scripts/plots/plot_run.sh "$name" "$out" ||
