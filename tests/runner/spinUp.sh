@@ -14,12 +14,8 @@ run "$scene" "$@" "${later[@]}" numerics.endTime=1.5 output.dir="$work/whole"
 run "$spinup" "$@" numerics.endTime=0.5 checkpoint.every=1000000 output.dir="$work/split"
 run "$scene" "$@" "${later[@]}" numerics.endTime=1.5 checkpoint.restart=latest output.dir="$work/split"
 bash "$(dirname "$0")/seriesMatch.sh" "$work/whole" "$work/split" rotor.csv fluid.csv
-for rag in rag1 rag2; do  # the rows from the restart on (t > 0.5) match
-  awk -F, 'NR > 1 && $1 > 0.5' "$work/whole/$rag.csv" >"$work/whole_$rag.rows"
-  awk -F, 'NR > 1' "$work/split/$rag.csv" >"$work/split_$rag.rows"
-  [ -s "$work/split_$rag.rows" ] || { echo "FAIL: $rag.csv empty after the restart"; exit 1; }
-  cmp "$work/whole_$rag.rows" "$work/split_$rag.rows" || { echo "FAIL: $rag differs after the restart"; exit 1; }
-done
+# The rows from the restart on (t > 0.5) match.
+bash "$(dirname "$0")/rowsAfterMatch.sh" "$work/whole" "$work/split" 0.5 rag1 rag2
 # Refused: rag1 present at the checkpoint's time (its insertion before t = 0.5).
 status=0
 "$mpirun" "${flags[@]}" -np 1 "$exe" "$scene" "$@" rag1.insertTime=0.25 rag2.insertTime=0.75 numerics.endTime=1.5 \

@@ -16,12 +16,8 @@ run "$@" rags.insertTime=100 numerics.endTime=0.06 checkpoint.every=1000000 outp
 grep -q "rag1 enters at t = 100.*left out" "$work/log" || { echo "FAIL: the spin-up has a rag stage"; exit 1; }
 run "$@" rags.insertTime=0.09 numerics.endTime=0.15 checkpoint.restart=latest output.dir="$work/split"
 bash "$(dirname "$0")/../runner/seriesMatch.sh" "$work/whole" "$work/split" impeller.csv fluid.csv tank.csv
-for series in rag1 contact; do  # the rows from the restart on (t > 0.06) match
-  awk -F, 'NR > 1 && $1 > 0.06' "$work/whole/$series.csv" >"$work/whole_$series.rows"
-  awk -F, 'NR > 1' "$work/split/$series.csv" >"$work/split_$series.rows"
-  [ -s "$work/split_$series.rows" ] || { echo "FAIL: $series.csv empty after the restart"; exit 1; }
-  cmp "$work/whole_$series.rows" "$work/split_$series.rows" || { echo "FAIL: $series differs after the restart"; exit 1; }
-done
+# The rows from the restart on (t > 0.06) match.
+bash "$(dirname "$0")/../runner/rowsAfterMatch.sh" "$work/whole" "$work/split" 0.06 rag1 contact
 status=0
 "$mpirun" "${flags[@]}" -np 2 "$exe" "$scene" "$@" rags.insertTime=0.03 numerics.endTime=0.15 \
   checkpoint.restart=latest output.dir="$work/split" >"$work/refused.log" 2>&1 </dev/null || status=$?
