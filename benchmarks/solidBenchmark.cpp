@@ -9,6 +9,8 @@
 //
 //   build/benchmarks/solidBenchmark             (all three grids)
 //   build/benchmarks/solidBenchmark 25          (one grid: cells per L)
+//   build/benchmarks/solidBenchmark 25 1e-9     (and the Newton tolerance on max |dX| / ds; default the
+//                                                coupled structures', StructureSpec::newtonTolerance)
 //
 // Columns: points, steps timed, us per point and step, ms per step, Newton iterations and factorisations per
 // step, the tip's transverse amplitude (L).
@@ -19,6 +21,8 @@
 #include <string>
 #include <vector>
 
+#include "palabos-ibm/core/LibraryThreads.h"
+#include "palabos-ibm/fsi/StructureSpec.h"
 #include "palabos-ibm/solid/SolidSolver.h"
 
 namespace {
@@ -32,7 +36,7 @@ struct Result {
            factorizationsPerStep = 0.0, tipAmplitude = 0.0;
 };
 
-Result run(int cellsPerLength) {
+Result run(int cellsPerLength, double tolerance) {
     const int n = 2 * cellsPerLength + 1;  // half a lattice spacing
     const double ds = 1.0 / (n - 1), dt = 0.1 / cellsPerLength, addedMass = 4.0 / cellsPerLength;
     SolidParameters p;
@@ -41,7 +45,7 @@ Result run(int cellsPerLength) {
     p.edges.iMin = EdgeCondition::Fixed;
     TimeIntegration integration;
     integration.theta = 0.6;
-    integration.newtonTolerance = 1e-9;
+    integration.newtonTolerance = tolerance;
     integration.maxNewtonIterations = 100;
     SolidSolver solid(LagrangianGrid::flatSheet(n, n, ds, Eigen::Vector3d(0.0, 0.0, -0.5),
                                                 Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitZ()),
@@ -87,8 +91,14 @@ Result run(int cellsPerLength) {
 }  // namespace
 
 int main(int argc, char** argv) {
+    pibm::limitLibraryThreads(argv);
     std::vector<int> grids{16, 25, 40};
     if (argc > 1) grids = {std::atoi(argv[1])};
+    const double tolerance = argc > 2 ? std::atof(argv[2]) : StructureSpec{}.newtonTolerance;
+    if (!(tolerance > 0.0)) {
+        std::fprintf(stderr, "solidBenchmark: the Newton tolerance must be > 0 (got '%s')\n", argv[2]);
+        return 1;
+    }
     std::printf(
         "| cells per L | points | steps | us / point / step | ms / step | Newton / step | "
         "factorisations / step | tip amplitude (L) |\n|---|---|---|---|---|---|---|---|\n");
@@ -97,7 +107,7 @@ int main(int argc, char** argv) {
             std::fprintf(stderr, "solidBenchmark: cells per L must be >= 4 (got '%s')\n", argv[1]);
             return 1;
         }
-        const Result r = run(g);
+        const Result r = run(g, tolerance);
         std::printf("| %d | %d | %d | %.2f | %.2f | %.2f | %.3f | %.3f |\n", g, r.points, r.steps,
                     r.microsecondsPerPoint, r.millisecondsPerStep, r.newtonPerStep, r.factorizationsPerStep,
                     r.tipAmplitude);

@@ -43,7 +43,7 @@ np=${NP:-$(nproc)}
 # even when our output goes to a file, so say it here.
 if [ -t 1 ]; then export PIBM_PLAIN_PROGRESS=0; else export PIBM_PLAIN_PROGRESS=1; fi
 # One MPI rank per core: the solid's BLAS and CHOLMOD's OpenMP must not start threads of their own.
-export OPENBLAS_NUM_THREADS=${OPENBLAS_NUM_THREADS:-1} OMP_NUM_THREADS=${OMP_NUM_THREADS:-1}
+export OPENBLAS_NUM_THREADS=${OPENBLAS_NUM_THREADS:-1} OMP_NUM_THREADS=${OMP_NUM_THREADS:-1} OMP_THREAD_LIMIT=${OMP_THREAD_LIMIT:-1}
 source "$root/scripts/mpiFlags.sh"
 pibm_mpirun_flags "$np"
 mpiflags=(-x PIBM_PLAIN_PROGRESS "${PIBM_MPIRUN_FLAGS[@]}")

@@ -12,7 +12,7 @@ built=$(date +%s)
 cd "$root/build"
 set +e
 # One process per core: the solid's BLAS and CHOLMOD's OpenMP must not start threads of their own.
-export OPENBLAS_NUM_THREADS=${OPENBLAS_NUM_THREADS:-1} OMP_NUM_THREADS=${OMP_NUM_THREADS:-1}
+export OPENBLAS_NUM_THREADS=${OPENBLAS_NUM_THREADS:-1} OMP_NUM_THREADS=${OMP_NUM_THREADS:-1} OMP_THREAD_LIMIT=${OMP_THREAD_LIMIT:-1}
 ctest --output-on-failure -j "$(nproc)" "$@"
 status=$?
 set -e

@@ -15,6 +15,7 @@
 
 #include "palabos-ibm/core/BlowUpWatch.h"
 #include "palabos-ibm/core/CommandLine.h"
+#include "palabos-ibm/core/LibraryThreads.h"
 #include "palabos-ibm/io/AtomicFile.h"
 #include "palabos-ibm/io/MainRank.h"
 #include "palabos-ibm/io/ProgressLine.h"
@@ -295,6 +296,7 @@ void RunContext::writeSummary() {
 }
 
 int runShowCase(int argc, char** argv, int (*body)(int, char**)) {
+    limitLibraryThreads(argv);
     plb::plbInit(&argc, &argv);
     try {
         return body(argc, argv);

@@ -58,7 +58,8 @@ public:
     // checkpointed scene's value of a key (empty when it had none).
     using SavedValue = std::function<std::optional<std::string>(const std::string& key)>;
     std::string restartCheckpoint(
-        const std::function<bool(const std::string& key, long savedStep, const SavedValue& savedValue)>& alsoFree = {}) const;
+        const std::function<bool(const std::string& key, long savedStep, const SavedValue& savedValue)>&
+            alsoFree = {}) const;
     // Collective. The bookkeeping of every restart: the series files (CSV) come back from the checkpoint
     // into the output folder, the summary records restarted_from, the log says so. Returns the next step.
     long resume(const std::string& checkpointDir, const std::vector<std::string>& seriesFiles);
@@ -92,8 +93,8 @@ private:
     double cellsPerStep_ = 0.0;
 };
 
-// Wraps a showCase's main: plbInit, then `body`. A SceneError (bad input) prints one message and
-// returns 1; a Divergence returns 4; any other exception prints "internal error" and returns 3.
+// Wraps a showCase's main: limitLibraryThreads, plbInit, then `body`. A SceneError (bad input) prints one
+// message and returns 1; a Divergence returns 4; any other exception prints "internal error" and returns 3.
 int runShowCase(int argc, char** argv, int (*body)(int, char**));
 
 }  // namespace pibm

@@ -3,7 +3,9 @@
 
 #include "palabos-ibm/io/StateArchive.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <sstream>
 #include <stdexcept>
 
@@ -61,6 +63,13 @@ std::string FsiCoupling::describe() const {
     else
         text << "added-mass corrected staggered, m_a = " << addedMass() << " rho_f L";
     text << ", " << structures_.size() << " structure(s)";
+    const bool implicit = std::any_of(structures_.begin(), structures_.end(),
+                                      [](const FlexibleStructure& s) { return !s.spec().explicitScheme; });
+    if (implicit) {
+        // CHOLMOD's OpenMP threads (core/LibraryThreads.h).
+        const char* limit = std::getenv("OMP_THREAD_LIMIT");
+        text << ", solver threads per rank: " << (limit ? limit : "not limited (OMP_THREAD_LIMIT unset)");
+    }
     return text.str();
 }
 

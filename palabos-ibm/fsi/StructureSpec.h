@@ -33,7 +33,7 @@ struct StructureSpec {
     int spanLayers = 0;
     bool explicitScheme = false;    // the paper's explicit solid scheme instead of the implicit midpoint
     double theta = 0.5;             // implicit only
-    double newtonTolerance = 1e-9;  // implicit: on max |dX| / ds
+    double newtonTolerance = 1e-7;  // implicit: on max |dX| / ds
     int maxNewtonIterations = 100;  // implicit (the chord Newton may need many near buckling)
 };
 

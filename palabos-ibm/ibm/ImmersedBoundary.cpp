@@ -35,7 +35,9 @@ void ImmersedBoundary::setMarkers(std::vector<Marker> markers) {
     // The markers that repeat the last list's first ones, in order, take over their forces (warm ones).
     const std::vector<Marker>& previous = field_.markers();
     std::size_t same = 0;
-    while (anyWarm && same < markers.size() && same < previous.size() && markers[same].id == previous[same].id) ++same;
+    while (anyWarm && same < markers.size() && same < previous.size() &&
+           markers[same].id == previous[same].id)
+        ++same;
     if (same > 0) {
         const std::vector<Vec3> forces = field_.gatherForces();
         for (std::size_t k = 0; k < same; ++k)
@@ -70,7 +72,7 @@ void ImmersedBoundary::applyForcing() {
     }
     for (int l = 0; l < parameters_.iterations; ++l) {
         field_.spread();
-        field_.interpolate(c, ForceUpdate::Correct);
+        field_.interpolate(c, ForceUpdate::Correct, FluidSamples::Reuse);  // u', rho as sampled above
     }
     field_.spread();
     spreadCurrent_ = true;

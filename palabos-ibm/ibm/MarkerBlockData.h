@@ -16,6 +16,16 @@
 
 namespace pibm {
 
+// A marker's kernel weights along each axis, on the nodes [lo, lo + count) of its support (this image's
+// nodes: shifted like it); the nodes of zero weight at the ends are left out. Computed once when the
+// markers are selected, used by every spread and interpolation until the markers move.
+struct AxisSupport {
+    static constexpr int maxNodes = 5;  // ceil(2 h) + 1 nodes for the widest kernel (h = 2)
+    plb::plint lo = 0;
+    int count = 0;
+    std::array<double, maxNodes> w{};
+};
+
 struct HeldMarker {
     std::size_t index = 0;         // into the marker list of the MarkerField
     Vec3 position{0.0, 0.0, 0.0};  // of the marker, wrapped into the domain (lattice coordinates)
@@ -23,9 +33,11 @@ struct HeldMarker {
     // weights are the marker's own, at nodes shifted by it, so every copy computes the same force bit
     // for bit (a checkpoint keeps one force per marker).
     std::array<plb::plint, 3> shift{0, 0, 0};
-    Vec3 force{0.0, 0.0, 0.0};         // this copy of g_k
-    Vec3 interpolated{0.0, 0.0, 0.0};  // u(X_k) of the last interpolation
-    double density = 1.0;              // rho(X_k) of the last interpolation
+    std::array<AxisSupport, 3> support{};
+    Vec3 force{0.0, 0.0, 0.0};          // this copy of g_k
+    Vec3 interpolated{0.0, 0.0, 0.0};   // u(X_k) of the last interpolation
+    Vec3 fluidVelocity{0.0, 0.0, 0.0};  // I[u'](X_k) of the last interpolation
+    double density = 1.0;               // rho(X_k) = I[rho](X_k) of the last interpolation
     bool owned = false;
 };
 

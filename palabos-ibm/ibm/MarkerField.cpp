@@ -36,6 +36,7 @@ MarkerField::MarkerField(const plb::MultiBlock3D& lattice, DeltaKernel kernel) :
     layout_ = std::make_unique<plb::MultiBlockManagement3D>(
         source.getSparseBlockStructure(), source.getThreadAttribution().clone(), kernel_.envelopeWidth(),
         source.getRefinementLevel());
+    latticeEnvelope_ = source.getEnvelopeWidth();
     for (int a = 0; a < 3; ++a) periodic_[a] = lattice.periodicity().get(a);
     allocateFields(plb::Box3D(0, 0, 0, 0, 0, 0));  // until the first setMarkers
 }
@@ -107,12 +108,14 @@ void MarkerField::setMarkers(std::vector<Marker> markers) {
     clearing_ = hasSupport_ ? plb::bound(support_, box) : box;
     support_ = box;
     hasSupport_ = true;
-    if (!plb::contained(clearing_, fieldBox_)) {
+    const plb::Box3D domain(0, extent_[0] - 1, 0, extent_[1] - 1, 0, extent_[2] - 1);
+    plb::Box3D needed;  // the clearing box and the lattice envelopes that copy it
+    plb::intersect(clearing_.enlarge(latticeEnvelope_), domain, needed);
+    if (!plb::contained(needed, fieldBox_)) {
         // A new box with the margin on every side, clipped (G is rebuilt over clearingBox() by the next
         // spread).
         plb::Box3D stored;
-        plb::intersect(clearing_.enlarge(fieldMargin()),
-                       plb::Box3D(0, extent_[0] - 1, 0, extent_[1] - 1, 0, extent_[2] - 1), stored);
+        plb::intersect(clearing_.enlarge(fieldMargin()), domain, stored);
         allocateFields(stored);
     }
     plb::applyProcessingFunctional(new SelectMarkers(&geometry, kernel_), container_->getBoundingBox(),
@@ -124,9 +127,9 @@ void MarkerField::spread() {
                                    std::vector<plb::MultiBlock3D*>{container_.get(), force_.get()});
 }
 
-void MarkerField::interpolate(double gain, ForceUpdate update) {
+void MarkerField::interpolate(double gain, ForceUpdate update, FluidSamples fluid) {
     plb::applyProcessingFunctional(
-        new InterpolateVelocity(&markers_, kernel_, gain, update), container_->getBoundingBox(),
+        new InterpolateVelocity(&markers_, kernel_, gain, update, fluid), container_->getBoundingBox(),
         std::vector<plb::MultiBlock3D*>{container_.get(), velocity_.get(), density_.get(), force_.get()});
 }
 

@@ -38,6 +38,10 @@ enum class ForceUpdate {
     Correct,  // g_k += rho (U_k - u(X_k)) / c      (multi-direct forcing iteration)
 };
 
+// Whether an interpolation samples u' and rho anew, or reuses its last samples I[u'], I[rho]: valid while
+// neither the fields u', rho nor the markers changed (within one step's forcing iterations).
+enum class FluidSamples { Read, Reuse };
+
 class MarkerField {
 public:
     // `lattice`: the multi-block whose decomposition and periodicity the fields copy (after the fluid's
@@ -62,8 +66,9 @@ public:
     // last setMarkers (where G and the lattice forces must be cleared).
     plb::Box3D supportBox() const { return support_; }
     plb::Box3D clearingBox() const { return clearing_; }
-    // Where the fields below are stored: clearingBox() and at least fieldMargin() cells around it (clipped to
-    // the domain), or the domain's whole extent along an axis where a support wraps periodically.
+    // Where the fields below are stored: clearingBox() and at least fieldMargin() cells around it when built,
+    // and always at least the lattice's envelope width around it (clipped to the domain), or the domain's
+    // whole extent along an axis where a support wraps periodically.
     // A new box starts at rest (u' = 0, rho = 1, G = 0): interpolate only after applyForcing's spread.
     // Every rank computes the same box from the same marker list (setMarkers' contract), so all agree on
     // when to build one.
@@ -77,7 +82,7 @@ public:
 
     // Collective data processors.
     void spread();  // G from the held forces, over clearingBox()
-    void interpolate(double gain, ForceUpdate update);
+    void interpolate(double gain, ForceUpdate update, FluidSamples fluid = FluidSamples::Read);
 
     // Collective reductions over the owned copies. Per marker, in the order of markers().
     std::vector<Vec3> gatherForces() const;
@@ -97,6 +102,7 @@ private:
     void allocateFields(const plb::Box3D& box);  // collective; the fields' values start at rest
 
     DeltaKernel kernel_;
+    plb::plint latticeEnvelope_ = 1;
     std::array<bool, 3> periodic_{};
     std::array<long, 3> extent_{};
     std::vector<Marker> markers_;

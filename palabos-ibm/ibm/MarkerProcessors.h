@@ -23,7 +23,7 @@ inline void supportRange(double x, double halfWidth, plb::plint& lo, plb::plint&
 // Where the markers live, for the selection.
 struct MarkerGeometry {
     const std::vector<Marker>* markers = nullptr;
-    std::vector<Vec3> wrapped;        // positions moved into the domain along periodic axes
+    std::vector<Vec3> wrapped;  // positions moved into the domain along periodic axes
     std::array<bool, 3> periodic{};
     std::array<long, 3> extent{};
 };
@@ -31,7 +31,8 @@ struct MarkerGeometry {
 // blocks: container. Rebuilds each block's held markers.
 class SelectMarkers final : public plb::BoxProcessingFunctional3D {
 public:
-    SelectMarkers(const MarkerGeometry* geometry, DeltaKernel kernel) : geometry_(geometry), kernel_(kernel) {}
+    SelectMarkers(const MarkerGeometry* geometry, DeltaKernel kernel)
+        : geometry_(geometry), kernel_(kernel) {}
     void processGenericBlocks(plb::Box3D domain, std::vector<plb::AtomicBlock3D*> blocks) override;
     SelectMarkers* clone() const override { return new SelectMarkers(*this); }
     void getTypeOfModification(std::vector<plb::modif::ModifT>& modified) const override;
@@ -44,7 +45,8 @@ private:
 // blocks: container, G. G = sum_k g_k delta dV_k on the domain (cleared first).
 class SpreadForces final : public plb::BoxProcessingFunctional3D {
 public:
-    SpreadForces(const std::vector<Marker>* markers, DeltaKernel kernel) : markers_(markers), kernel_(kernel) {}
+    SpreadForces(const std::vector<Marker>* markers, DeltaKernel kernel)
+        : markers_(markers), kernel_(kernel) {}
     void processGenericBlocks(plb::Box3D domain, std::vector<plb::AtomicBlock3D*> blocks) override;
     SpreadForces* clone() const override { return new SpreadForces(*this); }
     void getTypeOfModification(std::vector<plb::modif::ModifT>& modified) const override;
@@ -54,11 +56,14 @@ private:
     DeltaKernel kernel_;
 };
 
-// blocks: container, u', rho, G. u(X_k) = I[u' + gain G / rho], then the force update.
+// blocks: container, u', rho, G. u(X_k) = I[u'] + I[gain G / rho], then the force update. I[u'] and I[rho]
+// are read from the fields (FluidSamples::Read) or taken from the last interpolation (Reuse: u' and rho
+// unchanged since, and the markers not moved).
 class InterpolateVelocity final : public plb::BoxProcessingFunctional3D {
 public:
-    InterpolateVelocity(const std::vector<Marker>* markers, DeltaKernel kernel, double gain, ForceUpdate update)
-        : markers_(markers), kernel_(kernel), gain_(gain), update_(update) {}
+    InterpolateVelocity(const std::vector<Marker>* markers, DeltaKernel kernel, double gain,
+                        ForceUpdate update, FluidSamples fluid)
+        : markers_(markers), kernel_(kernel), gain_(gain), update_(update), fluid_(fluid) {}
     void processGenericBlocks(plb::Box3D domain, std::vector<plb::AtomicBlock3D*> blocks) override;
     InterpolateVelocity* clone() const override { return new InterpolateVelocity(*this); }
     void getTypeOfModification(std::vector<plb::modif::ModifT>& modified) const override;
@@ -68,6 +73,7 @@ private:
     DeltaKernel kernel_;
     double gain_;
     ForceUpdate update_;
+    FluidSamples fluid_;
 };
 
 }  // namespace pibm

@@ -21,7 +21,7 @@ restart=()
 [ -f "$out/checkpoints/latest" ] && restart=(checkpoint.restart=latest)
 # A checkpoint every hour as insurance; SIGUSR1 (above) gives the last one before the limit.
 # One MPI rank per core: the solid's BLAS and CHOLMOD's OpenMP must not start threads of their own.
-export OPENBLAS_NUM_THREADS=${OPENBLAS_NUM_THREADS:-1} OMP_NUM_THREADS=${OMP_NUM_THREADS:-1}
+export OPENBLAS_NUM_THREADS=${OPENBLAS_NUM_THREADS:-1} OMP_NUM_THREADS=${OMP_NUM_THREADS:-1} OMP_THREAD_LIMIT=${OMP_THREAD_LIMIT:-1}
 srun "$exe" "showCases/$name/$name.xml" "output.dir=$out" checkpoint.every=${CHECKPOINT_EVERY:-20000} \
   "${restart[@]}" "$@"
 status=$(sed -n 's/.*"status": "\([a-z]*\)".*/\1/p' "$out/summary.json" | head -n1)

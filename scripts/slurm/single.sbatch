@@ -21,7 +21,7 @@ exe=build/showCases/$name/$name
 out=results/$name
 for arg in "$@"; do case $arg in output.dir=*) out=${arg#output.dir=} ;; esac; done
 # One MPI rank per core: the solid's BLAS and CHOLMOD's OpenMP must not start threads of their own.
-export OPENBLAS_NUM_THREADS=${OPENBLAS_NUM_THREADS:-1} OMP_NUM_THREADS=${OMP_NUM_THREADS:-1}
+export OPENBLAS_NUM_THREADS=${OPENBLAS_NUM_THREADS:-1} OMP_NUM_THREADS=${OMP_NUM_THREADS:-1} OMP_THREAD_LIMIT=${OMP_THREAD_LIMIT:-1}
 srun "$exe" "showCases/$name/$name.xml" "output.dir=$out" "$@"
 # The PNGs, drawn from the run's CSV series (matplotlib, needs no display).
 scripts/plots/plot_run.sh "$name" "$out" ||

@@ -12,8 +12,10 @@
 
 #include "SheetInFlow.h"
 #include "palabos-ibm/base/Palabos.h"
+#include "palabos-ibm/core/LibraryThreads.h"
 
 int main(int argc, char** argv) {
+    pibm::limitLibraryThreads(argv);
     plb::plbInit(&argc, &argv);
     const int n = argc > 1 ? std::atoi(argv[1]) : 8;
     const long steps = argc > 2 ? std::atol(argv[2]) : 2000;

@@ -4,8 +4,9 @@
 // +-0.1 pi). The fluid, the boundaries and the kernel are mirror-symmetric, so an exact two-structure
 // coupling (one force partition per structure, its own markers, its own solver) must give mirror-image
 // motion: y_A - y_c = -(y_B - y_c) and x_A = x_B for every point, up to round-off (summation order in the
-// mirrored cells), asserted to 1e-9 L after 4 L/U of flapping. A mixed-up partition (one structure getting
-// the other's forces, or both the sum) breaks the symmetry at O(1).
+// mirrored cells) and the solids' Newton tolerance (1e-12 ds here), asserted to 1e-9 L after 4 L/U of
+// flapping. A mixed-up partition (one structure getting the other's forces, or both the sum) breaks the
+// symmetry at O(1).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -49,6 +50,9 @@ TEST(SeveralStructures, MirrorPairMovesAsMirrorImages) {
     auto flag = [&](const char* name, double side) {
         StructureSpec spec = test::pinnedSheetSpec(name, 9, side * 0.1 * M_PI, solid, 0.6);
         spec.origin = {0.0, side * 0.5, -0.5};
+        // Each solid stops its Newton iterations on its own: the two differ by up to the tolerance per step,
+        // which the flapping amplifies (1e-7 ds, the coupled default, leaves 4.5e-6 L after 4 L/U).
+        spec.newtonTolerance = 1e-12;
         return spec;
     };
     FlexibleStructure& a = fsi.add(flag("upper", 1.0));

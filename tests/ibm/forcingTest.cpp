@@ -12,13 +12,18 @@
 //    the unshifted momentum (smagorinskyDynamics.hh, collide), so the half-force velocity model of the
 //    forcing does not hold there (cold start 3.9 %); use the direct scheme with LES.
 //  - the same holds for BGK and Smagorinsky, D3Q19 and D3Q27, Guo and direct (eq. 5 of the paper) forcing;
-//  - Guo at density 1.3: the velocity Palabos' collision uses is the one the forcing solved for.
+//  - Guo at density 1.3: the velocity Palabos' collision uses is the one the forcing solved for;
+//  - the forcing writes Guo's force or the direct scheme's momentum into the lattice's envelope cells itself
+//    (no refresh of the lattice's envelopes): every envelope cell holds what Palabos' refresh would copy.
 #include <gtest/gtest.h>
+#include <mpi.h>
 
+#include <algorithm>
 #include <cmath>
 #include <tuple>
 
 #include "palabos-ibm/fluid/Fluid.h"
+#include "palabos-ibm/fluid/PalabosFluid.h"
 #include "palabos-ibm/ibm/DeltaKernel.h"
 #include "palabos-ibm/ibm/ImmersedBoundary.h"
 #include "palabos-ibm/rigid/RigidBody.h"
@@ -173,6 +178,68 @@ TEST(Forcing, GuoVelocityHoldsAtAnyDensity) {
     EXPECT_LT(slip, 0.01);
     EXPECT_NEAR(slip, modelSlip, 1e-9);
 }
+
+// The plate's support straddles the blocks' boundary of a 2-rank run (x 0-15 | 16-31). After the forcing, a
+// copy of every cell's populations and force over each block's bulk and envelope; then Palabos' own refresh
+// of the envelopes (the one the forcing no longer asks for) must leave every value as it was, bit for bit:
+// Guo's force and the direct scheme's momentum are in the envelope cells already.
+class EnvelopeWrites : public ::testing::TestWithParam<ForcingScheme> {};
+
+TEST_P(EnvelopeWrites, AsTheRefreshWouldLeaveThem) {
+    using Forced = plb::descriptors::ForcedD3Q19Descriptor<double>;
+    FluidModel model;
+    model.lattice = LatticeKind::D3Q19;
+    model.omega = 1.0 / 0.6;
+    model.forced = true;
+    auto fluid = makeFluid(model, 32, 24, 24);
+    fluid->setBoundaries(DomainBoundaries{});  // periodic; the plate's support stays clear of the faces
+    fluid->initialize(1.0, {U, 0.0, 0.0});
+    IbmParameters p;
+    p.scheme = GetParam();
+    auto ib = makeImmersedBoundary(*fluid, p);
+    const std::vector<RigidBody> bodies{
+        RigidBody("plate", plateSurface({0.0, 8.0, 0.0}, {0.0, 0.0, 8.0}, 1.0), {15.3, 11.7, 12.2}, {})};
+    ib->setMarkers(markersAt(bodies, 0.0));
+    for (int s = 0; s < 5; ++s) {
+        fluid->collideAndStream();
+        ib->applyForcing();
+    }
+    // The forced cells straddle the two blocks of a 2-rank run (x 0-15 | 16-31).
+    const plb::Box3D clearing = ib->field().clearingBox();
+    EXPECT_LT(clearing.x0, 15);
+    EXPECT_GT(clearing.x1, 16);
+    auto& lattice = dynamic_cast<PalabosFluid<plb::descriptors::ForcedD3Q19Descriptor>&>(*fluid).lattice();
+    const auto cells = [&lattice] {
+        std::vector<double> all;
+        for (plb::plint id : lattice.getMultiBlockManagement().getLocalInfo().getBlocks()) {
+            auto& block = lattice.getComponent(id);
+            for (plb::plint x = 0; x < block.getNx(); ++x)
+                for (plb::plint y = 0; y < block.getNy(); ++y)
+                    for (plb::plint z = 0; z < block.getNz(); ++z) {
+                        auto& cell = block.get(x, y, z);
+                        for (int i = 0; i < Forced::q; ++i) all.push_back(cell[i]);
+                        const double* f = cell.getExternal(Forced::ExternalField::forceBeginsAt);
+                        all.insert(all.end(), f, f + 3);
+                    }
+        }
+        return all;
+    };
+    const std::vector<double> written = cells();
+    lattice.duplicateOverlaps(plb::modif::staticVariables);
+    const std::vector<double> refreshed = cells();
+    ASSERT_EQ(written.size(), refreshed.size());
+    long differing = 0;
+    for (std::size_t i = 0; i < written.size(); ++i) differing += written[i] != refreshed[i] ? 1 : 0;
+    MPI_Allreduce(MPI_IN_PLACE, &differing, 1, MPI_LONG, MPI_SUM, MPI_COMM_WORLD);
+    EXPECT_EQ(differing, 0);
+    EXPECT_LT(ib->measureSlip(U),
+              0.05);  // the plate does force the fluid (unforced it would slip by about 1)
+}
+
+INSTANTIATE_TEST_SUITE_P(Schemes, EnvelopeWrites,
+                         ::testing::Values(ForcingScheme::Guo, ForcingScheme::Direct), [](const auto& info) {
+                             return info.param == ForcingScheme::Guo ? "Guo" : "Direct";
+                         });
 
 TEST(Forcing, GuoNeedsAForcedFluid) {
     FluidModel model;

@@ -3,11 +3,14 @@
 //  - adjointness: <S g, u>_Euler = sum_x G(x).u(x) equals <g, I u>_Lagrange = sum_k g_k.(I u)(X_k) dV_k,
 //    since both are sum_k sum_x g_k.u(x) delta(x - X_k) dV_k (dx = 1); to round-off (1e-12 relative);
 //  - the total spread force sum_x G(x) equals sum_k g_k dV_k, because the kernel sums to one;
+//  - an interpolation that reuses its samples of u' and rho (the forcing iterations of one step) gives
+//    the same velocities, bit for bit, as one that reads them again;
 //  - every marker is owned by exactly one block, including markers whose support wraps periodically
 //    or straddles the rank boundary.
 #include <gtest/gtest.h>
 #include <mpi.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "palabos-ibm/base/Palabos.h"
@@ -105,6 +108,44 @@ struct PeriodicXZField {
         return block;
     }
 };
+
+TEST_P(Transfer, ReusedFluidSamplesMatchFreshOnes) {
+    PeriodicXZField layout(40, 24, 20, GetParam());
+    MarkerField& field = layout.field;
+    field.setMarkers(scatteredMarkers(300, layout.domain));
+    field.loadMarkerForces();
+    auto& velocity = field.velocity();
+    auto& density = field.density();
+    const auto& management = velocity.getMultiBlockManagement();
+    for (plb::plint id : management.getLocalInfo().getBlocks()) {
+        const plb::Box3D bulk = management.getBulk(id);
+        auto& v = velocity.getComponent(id);
+        auto& r = density.getComponent(id);
+        const plb::Dot3D o = v.getLocation(), od = r.getLocation();
+        for (plb::plint x = bulk.x0; x <= bulk.x1; ++x)
+            for (plb::plint y = bulk.y0; y <= bulk.y1; ++y)
+                for (plb::plint z = bulk.z0; z <= bulk.z1; ++z) {
+                    for (int c = 0; c < 3; ++c)
+                        v.get(x - o.x, y - o.y, z - o.z)[c] = pseudoRandom(x, y, z, c);
+                    r.get(x - od.x, y - od.y, z - od.z) = 1.0 + 0.1 * pseudoRandom(x, y, z, 3);
+                }
+    }
+    velocity.duplicateOverlaps(plb::modif::staticVariables);
+    density.duplicateOverlaps(plb::modif::staticVariables);
+    field.spread();
+    field.interpolate(0.5, ForceUpdate::None, FluidSamples::Read);
+    const std::vector<Vec3> fresh = field.gatherVelocities();
+    field.interpolate(0.5, ForceUpdate::None, FluidSamples::Reuse);
+    const std::vector<Vec3> reused = field.gatherVelocities();
+    ASSERT_EQ(fresh.size(), reused.size());
+    double largest = 0.0;
+    for (std::size_t k = 0; k < fresh.size(); ++k)
+        for (int c = 0; c < 3; ++c) {
+            EXPECT_EQ(fresh[k][c], reused[k][c]) << "marker " << k;
+            largest = std::max(largest, std::abs(fresh[k][c]));
+        }
+    EXPECT_GT(largest, 0.1);  // the samples are not all zero
+}
 
 TEST_P(Transfer, AdjointAndConservative) {
     PeriodicXZField layout(40, 24, 20, GetParam());

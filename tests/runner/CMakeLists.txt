@@ -23,6 +23,12 @@ add_test(NAME stages_composedSceneGravity COMMAND ${PIBM_EXPECT} --match
   -- ${cs} ${csScene} flow.Fr=1 --dry-run)
 set_tests_properties(stages_composedSceneGravity PROPERTIES TIMEOUT 60)
 
+# CHOLMOD's OpenMP threads are held to one per rank also when the environment does not say so: the program
+# sets OMP_THREAD_LIMIT and starts itself again (core/LibraryThreads.h), and the solid stage reports it.
+add_test(NAME libraryThreads_composedScene COMMAND env -u OMP_THREAD_LIMIT ${PIBM_EXPECT} --match
+  "5\\. solid-update[^\n]*solver threads per rank: 1 " -- ${cs} ${csScene} --dry-run)
+set_tests_properties(libraryThreads_composedScene PROPERTIES TIMEOUT 60)
+
 # 1 and 2 ranks: every series identical (max relative difference 0); a restart bit-identical to the
 # uninterrupted run, also when the second half runs on 2 ranks; the fluid-only spin-up continued with the
 # sheets added.
