@@ -29,14 +29,14 @@ void sumOverRanks(double* values, int count) {
 
 }  // namespace
 
-MarkerField::MarkerField(const plb::MultiBlock3D& lattice, DeltaKernel kernel) : kernel_(kernel) {
+MarkerField::MarkerField(const plb::MultiBlock3D& lattice, DeltaKernel kernel)
+    : kernel_(kernel), latticeEnvelope_(lattice.getMultiBlockManagement().getEnvelopeWidth()) {
     const plb::Box3D d = lattice.getBoundingBox();
     extent_ = {d.getNx(), d.getNy(), d.getNz()};
     const plb::MultiBlockManagement3D& source = lattice.getMultiBlockManagement();
     layout_ = std::make_unique<plb::MultiBlockManagement3D>(
         source.getSparseBlockStructure(), source.getThreadAttribution().clone(), kernel_.envelopeWidth(),
         source.getRefinementLevel());
-    latticeEnvelope_ = source.getEnvelopeWidth();
     for (int a = 0; a < 3; ++a) periodic_[a] = lattice.periodicity().get(a);
     allocateFields(plb::Box3D(0, 0, 0, 0, 0, 0));  // until the first setMarkers
 }

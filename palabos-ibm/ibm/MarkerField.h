@@ -56,6 +56,7 @@ public:
 
     const DeltaKernel& kernel() const { return kernel_; }
     int envelopeWidth() const { return kernel_.envelopeWidth(); }
+    plb::plint latticeEnvelopeWidth() const { return latticeEnvelope_; }
 
     // Collective. Replaces the markers (same list on every rank) and hands each block the ones whose
     // support touches it. Throws std::invalid_argument if a support crosses a non-periodic face.
@@ -102,7 +103,7 @@ private:
     void allocateFields(const plb::Box3D& box);  // collective; the fields' values start at rest
 
     DeltaKernel kernel_;
-    plb::plint latticeEnvelope_ = 1;
+    const plb::plint latticeEnvelope_;  // of the lattice the fields copy
     std::array<bool, 3> periodic_{};
     std::array<long, 3> extent_{};
     std::vector<Marker> markers_;

@@ -51,7 +51,7 @@ public:
 // envelopes, refreshed after spread and after FluidVelocityFunctional), and marks the lattice unmodified.
 // Each lattice block is visited once: the fields' blocks are the lattice's, cropped (MarkerField), so each
 // lattice block meets one block of theirs. The second needs a clearing box away from periodic faces (the
-// envelope there wraps).
+// envelope there wraps), and the fields' envelopes at least as wide as the lattice's.
 template <template <typename U> class Descriptor>
 class EulerianForceFunctional final : public plb::BoxProcessingFunctional3D {
 public:
@@ -145,7 +145,9 @@ void PalabosImmersedBoundary<Descriptor>::applyEulerianForce() {
     auto& lattice = fluid_.lattice();
     const plb::Box3D clearing = field().clearingBox();
     const plb::Box3D reach = clearing.enlarge(lattice.getMultiBlockManagement().getEnvelopeWidth());
-    const bool ownEnvelope = !detail::crossesPeriodicFace(lattice, reach);
+    // The fields' envelopes must hold every lattice envelope cell the processor reads them at.
+    const bool ownEnvelope = field().latticeEnvelopeWidth() <= field().envelopeWidth() &&
+                             !detail::crossesPeriodicFace(lattice, reach);
     plb::Box3D domain = clearing;  // every block whose envelope meets the clearing box
     if (ownEnvelope) plb::intersect(reach, lattice.getBoundingBox(), domain);
     plb::applyProcessingFunctional(

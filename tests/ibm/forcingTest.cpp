@@ -20,6 +20,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 #include <tuple>
 
 #include "palabos-ibm/fluid/Fluid.h"
@@ -179,13 +180,15 @@ TEST(Forcing, GuoVelocityHoldsAtAnyDensity) {
     EXPECT_NEAR(slip, modelSlip, 1e-9);
 }
 
-// The plate's support straddles the blocks' boundary of a 2-rank run (x 0-15 | 16-31). After the forcing, a
-// copy of every cell's populations and force over each block's bulk and envelope; then Palabos' own refresh
-// of the envelopes (the one the forcing no longer asks for) must leave every value as it was, bit for bit:
-// Guo's force and the direct scheme's momentum are in the envelope cells already.
+// Two ranks (one block each, x 0-15 | 16-31; on 1 rank there is no inner envelope and the test is skipped),
+// the plate's support across their common face. After the forcing, a copy of every cell's populations and
+// force over each block's bulk and envelope; then Palabos' own refresh of the envelopes, which the forcing
+// does not ask for away from periodic faces, must leave every value as it was, bit for bit: Guo's force and
+// the direct scheme's momentum are in the envelope cells already.
 class EnvelopeWrites : public ::testing::TestWithParam<ForcingScheme> {};
 
 TEST_P(EnvelopeWrites, AsTheRefreshWouldLeaveThem) {
+    if (plb::global::mpi().getSize() < 2) GTEST_SKIP() << "one block: no inner envelope";
     using Forced = plb::descriptors::ForcedD3Q19Descriptor<double>;
     FluidModel model;
     model.lattice = LatticeKind::D3Q19;
@@ -204,10 +207,11 @@ TEST_P(EnvelopeWrites, AsTheRefreshWouldLeaveThem) {
         fluid->collideAndStream();
         ib->applyForcing();
     }
-    // The forced cells straddle the two blocks of a 2-rank run (x 0-15 | 16-31).
-    const plb::Box3D clearing = ib->field().clearingBox();
-    EXPECT_LT(clearing.x0, 15);
-    EXPECT_GT(clearing.x1, 16);
+    // The forced cells straddle the inner face, and stay a cell off the periodic faces (where Palabos'
+    // refresh would still be asked for).
+    const plb::Box3D c = ib->field().clearingBox();
+    EXPECT_TRUE(c.x0 < 15 && c.x1 > 16);
+    EXPECT_TRUE(c.x0 > 0 && c.x1 < 31 && c.y0 > 0 && c.y1 < 23 && c.z0 > 0 && c.z1 < 23);
     auto& lattice = dynamic_cast<PalabosFluid<plb::descriptors::ForcedD3Q19Descriptor>&>(*fluid).lattice();
     const auto cells = [&lattice] {
         std::vector<double> all;
@@ -236,10 +240,12 @@ TEST_P(EnvelopeWrites, AsTheRefreshWouldLeaveThem) {
               0.05);  // the plate does force the fluid (unforced it would slip by about 1)
 }
 
+std::string schemeName(const ::testing::TestParamInfo<ForcingScheme>& scheme) {
+    return scheme.param == ForcingScheme::Guo ? "Guo" : "Direct";
+}
+
 INSTANTIATE_TEST_SUITE_P(Schemes, EnvelopeWrites,
-                         ::testing::Values(ForcingScheme::Guo, ForcingScheme::Direct), [](const auto& info) {
-                             return info.param == ForcingScheme::Guo ? "Guo" : "Direct";
-                         });
+                         ::testing::Values(ForcingScheme::Guo, ForcingScheme::Direct), schemeName);
 
 TEST(Forcing, GuoNeedsAForcedFluid) {
     FluidModel model;

@@ -4,7 +4,7 @@
 //    since both are sum_k sum_x g_k.u(x) delta(x - X_k) dV_k (dx = 1); to round-off (1e-12 relative);
 //  - the total spread force sum_x G(x) equals sum_k g_k dV_k, because the kernel sums to one;
 //  - an interpolation that reuses its samples of u' and rho (the forcing iterations of one step) gives
-//    the same velocities, bit for bit, as one that reads them again;
+//    the velocities of the last sampling, bit for bit, whatever u' holds since;
 //  - every marker is owned by exactly one block, including markers whose support wraps periodically
 //    or straddles the rank boundary.
 #include <gtest/gtest.h>
@@ -135,6 +135,13 @@ TEST_P(Transfer, ReusedFluidSamplesMatchFreshOnes) {
     field.spread();
     field.interpolate(0.5, ForceUpdate::None, FluidSamples::Read);
     const std::vector<Vec3> fresh = field.gatherVelocities();
+    // u' changed after the sampling: a Reuse that read the fields again would see it.
+    for (plb::plint id : management.getLocalInfo().getBlocks()) {
+        auto& v = velocity.getComponent(id);
+        for (plb::plint x = 0; x < v.getNx(); ++x)
+            for (plb::plint y = 0; y < v.getNy(); ++y)
+                for (plb::plint z = 0; z < v.getNz(); ++z) v.get(x, y, z)[0] += 1.0;
+    }
     field.interpolate(0.5, ForceUpdate::None, FluidSamples::Reuse);
     const std::vector<Vec3> reused = field.gatherVelocities();
     ASSERT_EQ(fresh.size(), reused.size());
