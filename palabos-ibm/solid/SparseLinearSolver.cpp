@@ -10,6 +10,15 @@
 namespace pibm {
 
 struct SparseLinearSolver::Impl {
+    Impl() {
+        // Nested dissection (METIS) orders a sheet's grid with less fill than AMD, CHOLMOD's first choice
+        // by default: at 2601 points 1.06 against 1.26 million non-zeros in L and 0.69 of the flops
+        // (docs/solid.md). Both are tried on each new pattern, and the one with less fill is kept.
+        cholmod_common& common = cholmod.cholmod();
+        common.nmethods = 2;
+        common.method[0].ordering = CHOLMOD_METIS;
+        common.method[1].ordering = CHOLMOD_AMD;
+    }
     Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>> cholmod;
     Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt;
     Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>> lu;
