@@ -23,15 +23,11 @@ resolution=${RESOLUTION:-24}
 insert=${INSERT:-5}
 end=${END:-7}
 here=$(cd "$(dirname "$0")/.." && pwd)
-exe=$build/showCases/stirredTank/stirredTank
-scene=$here/showCases/stirredTank/stirredTank.xml
-mkdir -p "$out"
-source "$here/scripts/mpiFlags.sh"
-pibm_mpirun_flags "$np"
+source "$here/benchmarks/benchmarkRun.sh"
+benchmark_showCase stirredTank
 settled=$(/usr/bin/python3 -c "print(($insert + 0.2 * ($end - $insert)) / $end)")  # skip the first 20 % after the entry
 common=(numerics.resolution="$resolution" numerics.endTime="$end" numerics.settledFrom="$settled"
         rags.insertTime="$insert" checkpoint.every=2000 output.probeEvery=0.01)
-source "$here/benchmarks/benchmarkRun.sh"
 # The spin-up, which is also the run without rags: every checkpoint kept, for the material runs to start from.
 benchmark_run noRags rags.insertTime=100 checkpoint.keep=1000
 spinUp=$(/usr/bin/python3 - "$out/noRags" "$insert" <<'PY'

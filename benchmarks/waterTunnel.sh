@@ -19,14 +19,10 @@ out=${2:-results/waterTunnel}
 np=${NP:-2}
 runs=${RUNS:-physical16 trick1 trick10 physical20 physical24}
 here=$(cd "$(dirname "$0")/.." && pwd)
-exe=$build/showCases/waterTunnel/waterTunnel
-scene=$here/showCases/waterTunnel/waterTunnel.xml
-mkdir -p "$out"
-source "$here/scripts/mpiFlags.sh"
-pibm_mpirun_flags "$np"
+source "$here/benchmarks/benchmarkRun.sh"
+benchmark_showCase waterTunnel
 slices=$(/usr/bin/python3 -c "print(' '.join(str(0.5 * k) for k in range(2, 42)) + ' 20.75')")
 common=(checkpoint.every=2000 output.sliceTimes="$slices")
-source "$here/benchmarks/benchmarkRun.sh"
 for name in $runs; do
   case $name in
     physical*) benchmark_run "$name" numerics.resolution="${name#physical}" ;;

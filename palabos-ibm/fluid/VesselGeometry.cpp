@@ -76,9 +76,11 @@ std::string VesselGeometry::problem(long nx, long ny, long nz) const {
         text << "the vessel's radius must be positive (got " << radius << ")";
         return text.str();
     }
-    // One solid layer inside the box's x and y faces: every fluid node's neighbours lie in the box.
-    if (centerX - radius < 1.0 || centerX + radius > static_cast<double>(nx - 2) || centerY - radius < 1.0 ||
-        centerY + radius > static_cast<double>(ny - 2)) {
+    // One solid layer inside the box's x and y faces: every fluid node's neighbours lie in the box. The
+    // slack is boxSide's: a diameter a rounding error above a whole number of cells fits its box.
+    constexpr double slack = 1e-9;
+    if (centerX - radius < 1.0 - slack || centerX + radius > static_cast<double>(nx - 2) + slack ||
+        centerY - radius < 1.0 - slack || centerY + radius > static_cast<double>(ny - 2) + slack) {
         text << "the vessel (radius " << radius << " about (" << centerX << ", " << centerY
              << ")) does not fit in the box of " << nx << " x " << ny
              << " nodes with one solid layer around it (at least " << boxSide(radius) << " nodes across)";

@@ -145,32 +145,31 @@ void FlexibleStructure::load(StateReader& in, const std::string& prefix) {
            static_cast<std::size_t>(previousVelocities_.size()));
 }
 
+template <class EdgeVisitor>
+void FlexibleStructure::forEachEdge(EdgeVisitor&& visit) const {
+    for (int j = 0; j < spec_.nj; ++j)
+        for (int i = 0; i + 1 < spec_.ni; ++i) visit(index(i, j), index(i + 1, j));
+    for (int j = 0; j + 1 < spec_.nj; ++j)
+        for (int i = 0; i < spec_.ni; ++i) visit(index(i, j), index(i, j + 1));
+}
+
 std::pair<double, double> FlexibleStructure::strainRange() const {
     const Points& x = solver_->positions();
     const Points& x0 = solver_->grid().reference();
     double lo = 0.0, hi = 0.0;
-    auto edge = [&](int a, int b) {
+    forEachEdge([&](int a, int b) {
         const double t0 = (x0.col(b) - x0.col(a)).squaredNorm();
         const double strain = ((x.col(b) - x.col(a)).squaredNorm() - t0) / t0;
         lo = std::min(lo, strain);
         hi = std::max(hi, strain);
-    };
-    for (int j = 0; j < spec_.nj; ++j)
-        for (int i = 0; i + 1 < spec_.ni; ++i) edge(index(i, j), index(i + 1, j));
-    for (int j = 0; j + 1 < spec_.nj; ++j)
-        for (int i = 0; i < spec_.ni; ++i) edge(index(i, j), index(i, j + 1));
+    });
     return {lo, hi};
 }
 
 double FlexibleStructure::maxEdgeLength() const {
     const Points& x = solver_->positions();
     double longest = 0.0;
-    for (int j = 0; j < spec_.nj; ++j)
-        for (int i = 0; i + 1 < spec_.ni; ++i)
-            longest = std::max(longest, (x.col(index(i + 1, j)) - x.col(index(i, j))).squaredNorm());
-    for (int j = 0; j + 1 < spec_.nj; ++j)
-        for (int i = 0; i < spec_.ni; ++i)
-            longest = std::max(longest, (x.col(index(i, j + 1)) - x.col(index(i, j))).squaredNorm());
+    forEachEdge([&](int a, int b) { longest = std::max(longest, (x.col(b) - x.col(a)).squaredNorm()); });
     return std::sqrt(longest);
 }
 

@@ -89,6 +89,10 @@ public:
     void load(StateReader& in, const std::string& prefix);
 
 private:
+    // visit(a, b) for every grid edge along i, then along j (point indices).
+    template <class EdgeVisitor>
+    void forEachEdge(EdgeVisitor&& visit) const;
+
     StructureSpec spec_;
     double addedMass_;
     std::unique_ptr<SolidSolver> solver_;

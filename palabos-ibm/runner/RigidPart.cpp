@@ -154,9 +154,19 @@ RigidPart buildPart(const Scene& scene, const ScenePart& part, const SceneFrame&
         if (retraction >= 0.5 * rm)
             throw scene.error(p + ".retraction", "is at least a quarter of the diameter",
                               "a fraction of a lattice spacing, below D / 4");
+    } else if (kind == "flatImpeller" || kind == "pitchedImpeller") {
+        // The blades' outline (tip, leading and trailing edges) is drawn in; the hub and the shaft are not.
+        const double hubR = 0.5 * frame.cells(scene.real(p + ".hubDiameter"));
+        const double across =
+            frame.cells(scene.real(p + (kind == "flatImpeller" ? ".bladeHeight" : ".bladeWidth")));
+        if (retraction > 0.0 && (retraction >= 0.25 * across || retraction >= 0.5 * (rm - hubR)))
+            throw scene.error(p + ".retraction",
+                              "is at least a quarter of the blade's width or half its span",
+                              "a fraction of a lattice spacing, below a quarter of the blade's width");
     } else if (retraction > 0.0) {
-        throw scene.error(p + ".retraction",
-                          "applies to cylinders and spheres only (" + p + " is a " + kind + ")", "0");
+        throw scene.error(
+            p + ".retraction",
+            "applies to cylinders, spheres and impellers' blades only (" + p + " is a " + kind + ")", "0");
     }
     const double r = rm - retraction;
     Vec3 c = centre;
@@ -275,12 +285,17 @@ RigidPart buildPart(const Scene& scene, const ScenePart& part, const SceneFrame&
             throw scene.error(p + ".hubDiameter", "is at least the impeller's diameter",
                               "less than diameter");
         const int blades = static_cast<int>(scene.integer(p + ".blades"));
+        // retraction: the markers' outline that far inside the blade's tip and edges (and faces, for a
+        // blade of a thickness), against the diffuse wall's widening; the blade's root stays at the hub.
         if (kind == "flatImpeller") {
-            surface = impellerSurface(blades, hubR, rm, frame.cells(scene.real(p + ".bladeHeight")), spacing);
+            surface =
+                impellerSurface(blades, hubR, rm - retraction,
+                                frame.cells(scene.real(p + ".bladeHeight")) - 2.0 * retraction, spacing);
         } else {
-            surface = pitchedImpellerSurface(blades, hubR, rm, frame.cells(scene.real(p + ".bladeWidth")),
-                                             scene.real(p + ".pitch") * pi / 180.0,
-                                             frame.cells(scene.real(p + ".bladeThickness")), spacing);
+            const double thickness = frame.cells(scene.real(p + ".bladeThickness"));
+            surface = pitchedImpellerSurface(
+                blades, hubR, rm - retraction, frame.cells(scene.real(p + ".bladeWidth")) - 2.0 * retraction,
+                scene.real(p + ".pitch") * pi / 180.0, std::max(0.0, thickness - 2.0 * retraction), spacing);
         }
         appendHubAndShaft(scene, p, frame, spacing, surface);
         surface = alongAxis(std::move(surface), axis);

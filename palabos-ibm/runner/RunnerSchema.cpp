@@ -32,7 +32,7 @@ void declareRigidCommon(SceneSchema& s, const std::string& p) {
     s.real(p + ".retraction")
         .atLeast(0)
         .byDefault("0")
-        .describe("markers this many lattice spacings inside the surface (closed shapes), against the diffuse wall's thickening");
+        .describe("markers this many lattice spacings inside the surface (cylinders, spheres; an impeller's blade tips and edges), against the diffuse wall's thickening");
     s.boolean(p + ".solidCore")
         .byDefault("false")
         .describe("hold the nodes inside the markers that no kernel reaches at rest (fixed closed shapes)");

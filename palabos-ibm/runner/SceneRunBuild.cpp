@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <optional>
 #include <stdexcept>
 
 #include "palabos-ibm/core/Checkpoint.h"
@@ -43,6 +44,15 @@ double flatness(const FlexibleStructure& s) {
     return area > 0.0 ? total.norm() / area : 1.0;
 }
 
+// A structure's insertion time in a saved run: the showCase's one key for its structures (groupKey) where the
+// structure's own key is not set here and the saved run has the group's, else the structure's own.
+std::optional<std::string> savedInsertTime(const std::string& name, const std::string& groupKey,
+                                           bool ownKeySet, const RunContext::SavedValue& saved) {
+    if (!groupKey.empty() && !ownKeySet)
+        if (std::optional<std::string> group = saved(groupKey)) return group;
+    return saved(name + ".insertTime");
+}
+
 }  // namespace
 
 void SceneRun::resolveRestart() {
@@ -55,13 +65,9 @@ void SceneRun::resolveRestart() {
     restartDir_ = context_.restartCheckpoint(
         [&](const std::string& key, long savedStep, const RunContext::SavedValue& savedValue) {
             const double t = frame_.time(savedStep);
-            const auto savedInsert = [&](const FlexiblePart& f) -> std::optional<std::string> {
-                if (!groupKey.empty() && !current.isSet(f.name + ".insertTime") && savedValue(groupKey))
-                    return savedValue(groupKey);
-                return savedValue(f.name + ".insertTime");
-            };
             const auto wasAbsent = [&](const FlexiblePart& f) {
-                const std::optional<std::string> insert = savedInsert(f);
+                const std::optional<std::string> insert =
+                    savedInsertTime(f.name, groupKey, current.isSet(f.name + ".insertTime"), savedValue);
                 return !savedValue(f.name + ".kind") || (insert && std::stod(*insert) > t + 1e-12);
             };
             if (!groupKey.empty() && key == groupKey) {  // free if it moves no structure across t
@@ -85,10 +91,12 @@ void SceneRun::resolveRestart() {
     auto savedPresent = [&](const std::string& name) {
         const auto kind = saved.find(name + ".kind");
         if (kind == saved.end() || (kind->second != "sheet" && kind->second != "filament")) return false;
-        auto insert = saved.find(name + ".insertTime");
-        if (!groupKey.empty() && !scene.isSet(name + ".insertTime") && saved.count(groupKey))
-            insert = saved.find(groupKey);
-        return insert == saved.end() || std::stod(insert->second) <= t + 1e-12;
+        const std::optional<std::string> insert =
+            savedInsertTime(name, groupKey, scene.isSet(name + ".insertTime"), [&](const std::string& key) {
+                const auto it = saved.find(key);
+                return it == saved.end() ? std::nullopt : std::optional<std::string>(it->second);
+            });
+        return !insert || std::stod(*insert) <= t + 1e-12;
     };
     for (const FlexiblePart& f : flexible_)
         if (present(f, t) && !savedPresent(f.name))

@@ -83,10 +83,7 @@ void SceneRun::registerContactState() {
             in.finish();
         },
         // Contact holds state only once a structure is in the flow: a spin-up without structures has none.
-        [this](double t) {
-            return std::any_of(flexible_.begin(), flexible_.end(),
-                               [&](const FlexiblePart& f) { return present(f, t); });
-        });
+        [this](double t) { return anyStructurePresent(t); });
 }
 
 }  // namespace pibm

@@ -427,8 +427,7 @@ void SceneRun::registerState() {
                 for (const FlexiblePart& f : flexible_)
                     if (series.file() == f.name + ".csv") return !present(f, t);
                 if (series.file() == "contact.csv")  // a spin-up without structures had no contact stage
-                    return std::none_of(flexible_.begin(), flexible_.end(),
-                                        [&](const FlexiblePart& f) { return present(f, t); });
+                    return !anyStructurePresent(t);
                 return series.file() == "fluid.csv";  // output.fluidEvery may change on a restart
             });
         });

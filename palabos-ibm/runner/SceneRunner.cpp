@@ -106,6 +106,11 @@ bool SceneRun::present(const FlexiblePart& part, double t) const {
     return t >= part.insertTime - 1e-9 * std::max(1.0, std::abs(part.insertTime));
 }
 
+bool SceneRun::anyStructurePresent(double t) const {
+    return std::any_of(flexible_.begin(), flexible_.end(),
+                       [&](const FlexiblePart& f) { return present(f, t); });
+}
+
 void SceneRun::scheduleStructures() {
     const Scene& scene = context_.scene();
     // One insertion time for all the showCase's structures (stirredTank's rags.insertTime); a part's own

@@ -149,6 +149,7 @@ private:
     void imposeFarField();
     void computeLoads(long step);
     bool present(const FlexiblePart& part, double t) const;
+    bool anyStructurePresent(double t) const;
     void scheduleStructures();
     void readContact();  // SceneRunContact.cpp
     void addContactStage();

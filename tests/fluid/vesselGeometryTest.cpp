@@ -89,6 +89,18 @@ TEST(VesselGeometry, CentredBoxAndFaces) {
     EXPECT_FALSE(v.solid(11.0 + 9.9, 11.0, 0.0));
 }
 
+TEST(VesselGeometry, ADiameterARoundingErrorAboveWholeCellsFitsItsBox) {
+    // The stirred tank at 36 cells per D: T = 0.34 m over dx = 0.144 / 36 m is 85 cells, computed as
+    // 85.00000000000001; its box of boxSide nodes must hold it (it was refused as not fitting).
+    const double radius = 0.5 * 0.34 * (36.0 / 0.144);
+    const VesselGeometry v = VesselGeometry::centred(radius);
+    const long side = VesselGeometry::boxSide(radius);
+    EXPECT_TRUE(v.problem(side, side, 8).empty()) << v.problem(side, side, 8);
+    const VesselGeometry above = VesselGeometry::centred(42.5 + 4e-10);
+    EXPECT_TRUE(above.problem(88, 88, 8).empty()) << above.problem(88, 88, 8);
+    EXPECT_FALSE(above.problem(87, 87, 8).empty());
+}
+
 TEST(VesselGeometry, StandardBafflesAreGridAlignedPlates) {
     // Axis on a node: a plate 1 cell thick covers the one node layer on its mid-plane.
     VesselGeometry v = VesselGeometry::centred(10.0);  // centre (11, 11)

@@ -164,7 +164,7 @@ set_tests_properties(ibmCurvedWallOffsetAtRe40Tests PROPERTIES ENVIRONMENT "GTES
                      TIMEOUT 1200 PROCESSORS 1 LABELS "physics;np1")
 
 # obstacle.retraction: only for the analytic shapes, and a fraction of the diameter.
-pibm_bad_stl(retractionOnStl "obstacle.retraction.*cylinders and spheres only" obstacle.retraction=0.5)
+pibm_bad_stl(retractionOnStl "obstacle.retraction.*cylinders, spheres and impellers. blades only" obstacle.retraction=0.5)
 add_test(NAME badInput_retractionTooLarge
          COMMAND bash ${PROJECT_SOURCE_DIR}/tests/tools/badInput.sh ${fpo} ${CMAKE_CURRENT_BINARY_DIR}/bad_retraction
                  "obstacle.retraction.*quarter of the diameter" @${fpoScene} obstacle.retraction=3)

@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "palabos-ibm/contact/SignedDistance.h"
 #include "palabos-ibm/runner/RigidPart.h"
@@ -24,7 +25,8 @@ struct Fit {
     double worst = 0.0;  // largest |distance| of the markers on the surface side, lattice spacings
 };
 
-Fit fitOf(const std::string& part, bool periodicZ = false) {
+// The rigid parts of a scene holding `part` in a box of 41^3 nodes, 20 per unit length.
+std::vector<RigidPart> partsOf(const std::string& part, bool periodicZ = false) {
     const SceneSchema schema = runnerSchema("contactShapesTest");
     const std::string xml =
         "<scene><flow><Re>10</Re></flow><numerics><endTime>1</endTime><resolution>20</resolution></numerics>"
@@ -37,7 +39,11 @@ Fit fitOf(const std::string& part, bool periodicZ = false) {
     LatticeLayout layout;
     layout.nx = layout.ny = layout.nz = 41;
     layout.periodic[2] = periodicZ;
-    const std::vector<RigidPart> parts = rigidPartsFromScene(scene, frame, layout, 2.0);
+    return rigidPartsFromScene(scene, frame, layout, 2.0);
+}
+
+Fit fitOf(const std::string& part, bool periodicZ = false) {
+    const std::vector<RigidPart> parts = partsOf(part, periodicZ);
     EXPECT_EQ(parts.size(), 1u);
     const RigidPart& p = parts.front();
     EXPECT_TRUE(static_cast<bool>(p.distance));
@@ -107,6 +113,45 @@ TEST(ContactShapes, PitchedImpellersMatchTheirMarkers) {
                           "blades><bladeWidth>0.15</bladeWidth>"
                           "<pitch>45</pitch><hubDiameter>0.1</hubDiameter></i>"),
                     1.0);
+}
+
+TEST(ContactShapes, RetractedBladesKeepTheirMarkersInsideTheGeometricOutline) {
+    // impeller.retraction draws the markers' outline in from the blades' tips and edges (the diffuse wall's
+    // widening) while contact keeps the geometric blade: every marker stays on the blade's sheet, at least
+    // the retraction inside its tip (radius 8 dx) and its edges (width 3 dx), and the outermost ones within a
+    // marker spacing (1 dx) of the retracted outline.
+    const double retraction = 0.4, tip = 8.0, halfWidth = 1.5, pitch = 0.25 * 3.14159265358979323846;
+    const std::vector<RigidPart> parts = partsOf(
+        "<i><kind>pitchedImpeller</kind><diameter>0.8</diameter><blades>4</blades><bladeWidth>0.15</"
+        "bladeWidth><pitch>45</pitch><hubDiameter>0.1</hubDiameter><retraction>0.4</retraction></i>");
+    ASSERT_EQ(parts.size(), 1u);
+    EXPECT_DOUBLE_EQ(parts.front().retraction, retraction);
+    const auto shape = parts.front().distance(1.0);
+    double outermost = 0.0, widest = 0.0;
+    for (const SurfacePoint& q : parts.front().body.surface()) {
+        const Eigen::Vector3d x(q.position[0], q.position[1], q.position[2]);
+        EXPECT_LE(std::abs(shape->query(x).distance), 1.001e-3) << "a marker off the blade's sheet";
+        // The blade this marker is on: the one whose radial direction it lies along (blades at 0, 90, 180,
+        // 270).
+        double radial = -1e9, along = 0.0;
+        for (int b = 0; b < 4; ++b) {
+            const double t = 0.5 * 3.14159265358979323846 * b;
+            const double r = x[0] * std::cos(t) + x[1] * std::sin(t);
+            if (r > radial) {
+                radial = r;
+                along = std::cos(pitch) * (-x[0] * std::sin(t) + x[1] * std::cos(t)) + std::sin(pitch) * x[2];
+            }
+        }
+        EXPECT_LE(radial, tip - retraction + 1e-9);
+        EXPECT_LE(std::abs(along), halfWidth - retraction + 1e-9);
+        outermost = std::max(outermost, radial);
+        widest = std::max(widest, std::abs(along));
+    }
+    EXPECT_GT(outermost, tip - retraction - 1.0);
+    EXPECT_GT(widest, halfWidth - retraction - 1.0);
+    // Contact sees the geometric tip: on the sheet just inside it, half a spacing outside beyond it.
+    EXPECT_NEAR(shape->query(Eigen::Vector3d(tip - 0.01, 0.0, 0.0)).distance, 0.0, 1.001e-3);
+    EXPECT_NEAR(shape->query(Eigen::Vector3d(tip + 0.5, 0.0, 0.0)).distance, 0.5, 1e-2);
 }
 
 }  // namespace

@@ -32,6 +32,14 @@ add_test(NAME stages_stirredTankBaffles COMMAND ${PIBM_EXPECT} --match "lid free
   -- ${tank} ${tankScene} numerics.resolution=24 domain.baffles=4 --dry-run)
 set_tests_properties(stages_stirredTankBaffles PROPERTIES TIMEOUT 60)
 
+# impeller.retraction draws the blades' outline in; more than a quarter of the blade's width (4.8 cells at 24
+# cells per D) is refused.
+add_test(NAME badInput_stirredTankRetraction
+         COMMAND bash ${PROJECT_SOURCE_DIR}/tests/tools/badInput.sh ${tank} ${CMAKE_CURRENT_BINARY_DIR}/bad_retraction
+                 "impeller.retraction.*quarter of the blade's width" @${tankScene} numerics.resolution=24
+                 impeller.retraction=1.5)
+set_tests_properties(badInput_stirredTankRetraction PROPERTIES TIMEOUT 60)
+
 # The coarse run: stable to the end with the strain watch on, the rag inside the tank, and the power number.
 # Np band: this is the start-up (revolution 2 of a tank at rest, where the torque also accelerates the
 # fluid), on a grid where the blade is 4.8 cells wide and one marker sheet thick, so no literature value
