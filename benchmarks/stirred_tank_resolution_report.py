@@ -28,9 +28,9 @@ from report_format import number, richardson  # noqa: E402
 # 1.1-1.7 with blade thickness (Chapple et al. 2002), Fl 0.75-0.8. Unbaffled with a lid: Np 0.5-0.65 (the
 # Kamei-Hiraoka correlation as used by Furukawa et al. 2012).
 CASES = {
-    "baffled": {"label": "4 baffles", "np": (1.1, 1.5), "np_ref": 1.3, "fl": (0.75, 0.8)},
-    "retractedBaffled": {"label": "4 baffles, blades retracted 0.45 dx", "np": (1.1, 1.5), "np_ref": 1.3, "fl": (0.75, 0.8)},
-    "hat2Baffled": {"label": "4 baffles, hat2 kernel", "np": (1.1, 1.5), "np_ref": 1.3, "fl": (0.75, 0.8)},
+    "baffled": {"label": "4 baffles", "np": (1.1, 1.7), "np_ref": 1.27, "fl": (0.75, 0.8)},
+    "retractedBaffled": {"label": "4 baffles, blades retracted 0.45 dx", "np": (1.1, 1.7), "np_ref": 1.27, "fl": (0.75, 0.8)},
+    "hat2Baffled": {"label": "4 baffles, hat2 kernel", "np": (1.1, 1.7), "np_ref": 1.27, "fl": (0.75, 0.8)},
     "unbaffled": {"label": "no baffles (the paper's tank)", "np": (0.5, 0.65), "np_ref": 0.575, "fl": None},
 }
 PAPER_RESOLUTION = 72
