@@ -27,10 +27,11 @@ from report_format import number, richardson  # noqa: E402
 # D/T = 0.42, Re 5.2e4. Baffled: Np about 1.27 (Handbook of Industrial Mixing, Hemrajani & Tatterson 2004),
 # 1.1-1.7 with blade thickness (Chapple et al. 2002), Fl 0.75-0.8. Unbaffled with a lid: Np 0.5-0.65 (the
 # Kamei-Hiraoka correlation as used by Furukawa et al. 2012).
+BAFFLED = {"np": (1.1, 1.7), "np_ref": 1.27, "fl": (0.75, 0.8)}
 CASES = {
-    "baffled": {"label": "4 baffles", "np": (1.1, 1.7), "np_ref": 1.27, "fl": (0.75, 0.8)},
-    "retractedBaffled": {"label": "4 baffles, blades retracted 0.45 dx", "np": (1.1, 1.7), "np_ref": 1.27, "fl": (0.75, 0.8)},
-    "hat2Baffled": {"label": "4 baffles, hat2 kernel", "np": (1.1, 1.7), "np_ref": 1.27, "fl": (0.75, 0.8)},
+    "baffled": {"label": "4 baffles", **BAFFLED},
+    "retractedBaffled": {"label": "4 baffles, blades retracted 0.45 dx", **BAFFLED},
+    "hat2Baffled": {"label": "4 baffles, hat2 kernel", **BAFFLED},
     "unbaffled": {"label": "no baffles (the paper's tank)", "np": (0.5, 0.65), "np_ref": 0.575, "fl": None},
 }
 PAPER_RESOLUTION = 72
@@ -39,7 +40,7 @@ PAPER_RESOLUTION = 72
 def runs(out):
     found = {}
     for summary in sorted(out.glob("*/summary.json")):
-        m = re.fullmatch(r"(baffled|retractedBaffled|hat2Baffled|unbaffled)(\d+)", summary.parent.name)
+        m = re.fullmatch(r"(" + "|".join(CASES) + r")(\d+)", summary.parent.name)
         if not m:
             continue
         s = json.loads(summary.read_text())
@@ -53,13 +54,13 @@ def settled_down_flow(run_dir, s):
     """Fl from the downward flow only (Q_down) over the settled whole revolutions."""
     d = np.genfromtxt(run_dir / "tank.csv", delimiter=",", names=True)
     n = s["impeller_speed_rev_per_s"]
-    d_imp = s["parameters"].get("impeller.diameter", 0.144) if isinstance(s.get("parameters"), dict) else 0.144
+    d_imp = float(s["parameters"]["impeller.diameter"])
     first = math.ceil(n * s["settled_from_time"])
     last = math.floor(d["revolutions"][-1])
     keep = (d["revolutions"] >= first) & (d["revolutions"] < last)
     if not keep.any():
         return None
-    return float(np.mean(d["Q_down"][keep])) / (n * float(d_imp) ** 3)
+    return float(np.mean(d["Q_down"][keep])) / (n * d_imp**3)
 
 
 def vessel_box_cells(parameters, resolution):

@@ -154,16 +154,7 @@ RigidPart buildPart(const Scene& scene, const ScenePart& part, const SceneFrame&
         if (retraction >= 0.5 * rm)
             throw scene.error(p + ".retraction", "is at least a quarter of the diameter",
                               "a fraction of a lattice spacing, below D / 4");
-    } else if (kind == "flatImpeller" || kind == "pitchedImpeller") {
-        // The blades' outline (tip, leading and trailing edges) is drawn in; the hub and the shaft are not.
-        const double hubR = 0.5 * frame.cells(scene.real(p + ".hubDiameter"));
-        const double across =
-            frame.cells(scene.real(p + (kind == "flatImpeller" ? ".bladeHeight" : ".bladeWidth")));
-        if (retraction > 0.0 && (retraction >= 0.25 * across || retraction >= 0.5 * (rm - hubR)))
-            throw scene.error(p + ".retraction",
-                              "is at least a quarter of the blade's width or half its span",
-                              "a fraction of a lattice spacing, below a quarter of the blade's width");
-    } else if (retraction > 0.0) {
+    } else if (retraction > 0.0 && kind != "flatImpeller" && kind != "pitchedImpeller") {
         throw scene.error(
             p + ".retraction",
             "applies to cylinders, spheres and impellers' blades only (" + p + " is a " + kind + ")", "0");
@@ -285,17 +276,22 @@ RigidPart buildPart(const Scene& scene, const ScenePart& part, const SceneFrame&
             throw scene.error(p + ".hubDiameter", "is at least the impeller's diameter",
                               "less than diameter");
         const int blades = static_cast<int>(scene.integer(p + ".blades"));
-        // retraction: the markers' outline that far inside the blade's tip and edges (and faces, for a
-        // blade of a thickness), against the diffuse wall's widening; the blade's root stays at the hub.
-        if (kind == "flatImpeller") {
-            surface =
-                impellerSurface(blades, hubR, rm - retraction,
-                                frame.cells(scene.real(p + ".bladeHeight")) - 2.0 * retraction, spacing);
+        // retraction: the markers' outline (tip r, leading and trailing edges; the faces of a blade of a
+        // thickness) that far inside the blade's, against the diffuse wall's widening; the blade's root stays
+        // at the hub, and the hub and the shaft are not retracted.
+        const bool flat = kind == "flatImpeller";
+        const double across = frame.cells(scene.real(p + (flat ? ".bladeHeight" : ".bladeWidth")));
+        if (retraction > 0.0 && (retraction >= 0.25 * across || retraction >= 0.5 * (rm - hubR)))
+            throw scene.error(p + ".retraction",
+                              "is at least a quarter of the blade's width or half its span",
+                              "a fraction of a lattice spacing, below a quarter of the blade's width");
+        const double inner = across - 2.0 * retraction;
+        if (flat) {
+            surface = impellerSurface(blades, hubR, r, inner, spacing);
         } else {
             const double thickness = frame.cells(scene.real(p + ".bladeThickness"));
-            surface = pitchedImpellerSurface(
-                blades, hubR, rm - retraction, frame.cells(scene.real(p + ".bladeWidth")) - 2.0 * retraction,
-                scene.real(p + ".pitch") * pi / 180.0, std::max(0.0, thickness - 2.0 * retraction), spacing);
+            surface = pitchedImpellerSurface(blades, hubR, r, inner, scene.real(p + ".pitch") * pi / 180.0,
+                                             std::max(0.0, thickness - 2.0 * retraction), spacing);
         }
         appendHubAndShaft(scene, p, frame, spacing, surface);
         surface = alongAxis(std::move(surface), axis);
@@ -305,8 +301,7 @@ RigidPart buildPart(const Scene& scene, const ScenePart& part, const SceneFrame&
         shape.blades = blades;
         shape.hubRadius = hubR;
         shape.radius = rm;
-        const bool flat = kind == "flatImpeller";
-        shape.bladeHeight = frame.cells(scene.real(p + (flat ? ".bladeHeight" : ".bladeWidth")));
+        shape.bladeHeight = across;
         shape.bladeThickness =
             flat ? kThinSheet : std::max(frame.cells(scene.real(p + ".bladeThickness")), kThinSheet);
         shape.pitch = flat ? 0.0 : scene.real(p + ".pitch") * pi / 180.0 - 0.5 * pi;
